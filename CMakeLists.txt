@@ -1,0 +1,57 @@
+cmake_minimum_required(VERSION 3.21)
+project(microcontact VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Header-only DEM contact laws: bonded contact with rolling resistance (An et al. 2018)")
+
+include(GNUInstallDirs)  # before target_include_directories: the install include path depends on it
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+
+add_library(microcontact INTERFACE)
+add_library(microcontact::microcontact ALIAS microcontact)
+target_compile_features(microcontact INTERFACE cxx_std_17)
+target_include_directories(microcontact INTERFACE
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(microcontact INTERFACE Eigen3::Eigen)
+
+option(MICROCONTACT_BUILD_TESTS "Build the tests" ${PROJECT_IS_TOP_LEVEL})
+option(MICROCONTACT_BUILD_BENCH "Build the benchmarks" ${PROJECT_IS_TOP_LEVEL})
+option(MICROCONTACT_BUILD_EXAMPLES "Build the examples" ${PROJECT_IS_TOP_LEVEL})
+option(MICROCONTACT_INSTALL "Generate the install target" ${PROJECT_IS_TOP_LEVEL})
+option(MICROCONTACT_SANITIZE "Build our own targets with AddressSanitizer and UBSan" OFF)
+
+# Warnings (and sanitizers) for our own targets only, never on the public target.
+add_library(microcontact_strict INTERFACE)
+target_compile_options(microcontact_strict INTERFACE -Wall -Wextra -Wpedantic -Werror)
+if(MICROCONTACT_SANITIZE)
+  target_compile_options(microcontact_strict INTERFACE -fsanitize=address,undefined -fno-sanitize-recover=all
+                                                       -fno-omit-frame-pointer)
+  target_link_options(microcontact_strict INTERFACE -fsanitize=address,undefined)
+endif()
+
+if(MICROCONTACT_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()
+if(MICROCONTACT_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(MICROCONTACT_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
+
+if(MICROCONTACT_INSTALL)
+  include(CMakePackageConfigHelpers)
+  install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  install(TARGETS microcontact EXPORT microcontactTargets)
+  install(EXPORT microcontactTargets NAMESPACE microcontact::
+          DESTINATION ${CMAKE_INSTALL_DATADIR}/cmake/microcontact)
+  configure_package_config_file(cmake/microcontactConfig.cmake.in
+    ${CMAKE_CURRENT_BINARY_DIR}/microcontactConfig.cmake
+    INSTALL_DESTINATION ${CMAKE_INSTALL_DATADIR}/cmake/microcontact)
+  write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/microcontactConfigVersion.cmake
+    COMPATIBILITY SameMinorVersion ARCH_INDEPENDENT)
+  install(FILES ${CMAKE_CURRENT_BINARY_DIR}/microcontactConfig.cmake
+                ${CMAKE_CURRENT_BINARY_DIR}/microcontactConfigVersion.cmake
+          DESTINATION ${CMAKE_INSTALL_DATADIR}/cmake/microcontact)
+endif()

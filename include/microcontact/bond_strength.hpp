@@ -1,0 +1,117 @@
+/// @brief Normal bond strength R_nb as a scene quantity: constant, Eq. 12, or any callable
+/// (docs/laws/bond_strength.md).
+#pragma once
+
+#include <array>
+#include <cmath>
+#include <utility>
+
+#include "microcontact/error.hpp"
+
+namespace microcontact {
+
+namespace detail {
+/// The pole policy: any value that is not in [floor, ceiling] (negative, huge, infinite
+/// or NaN) is clamped into it; NaN and -inf go to the floor, +inf to the ceiling.
+/// Written with comparisons that are false for NaN; under -ffast-math the compiler may
+/// assume no NaN exists, so keep such code off that flag (docs/laws/bond_strength.md).
+template <class T>
+T clamp_strength(T r, T floor, T ceiling) noexcept {
+  if (!(r > floor)) return floor;
+  if (!(r < ceiling)) return ceiling;
+  return r;
+}
+
+template <class T>
+void require_bounds(T floor, T ceiling) {
+  require_non_negative("strength floor", floor);
+  require_positive("strength ceiling", ceiling);
+  if (!(ceiling >= floor)) throw invalid_parameter("strength ceiling", double(ceiling), ">= the floor");
+}
+}  // namespace detail
+
+/// R_nb the same at every strain (the paper's linear model: 10 kN).
+template <class T>
+class ConstantStrength {
+ public:
+  explicit ConstantStrength(T value) : value_(value) { detail::require_non_negative("bond_strength", value); }
+  T operator()(T = T(0)) const noexcept { return value_; }
+
+ private:
+  T value_;
+};
+
+/// Eq. 12 of An et al. (2018), R_nb(eps) in N with eps the sample's axial strain:
+///   R_nb = (a0 + a1 eps^2 + a2 eps^4) / (b0 + b1 eps^2 + b2 eps^4 + b3 eps^6).
+/// A fit valid for 0 <= eps <= 0.15 only: |eps| is held at `strain_limit` beyond it.
+/// Inside that range the printed coefficients give two sign changes and two poles
+/// (near eps = 0.0660-0.0665 and 0.12413-0.12415): results are clamped into
+/// [floor, ceiling], by default [0, 2 R_nb(0)] (detail::clamp_strength).
+template <class T>
+class Eq12Strength {
+ public:
+  struct Coefficients {
+    std::array<double, 3> numerator{10410.0, -3062658.0, 154887270.0};
+    std::array<double, 4> denominator{1.0, -308.0, 19620.0, -249375.0};
+  };
+
+  explicit Eq12Strength(Coefficients c = {}, T floor = T(0), T ceiling = T(-1), T strain_limit = T(0.15))
+      : c_(c),
+        floor_(floor),
+        ceiling_(ceiling < T(0) ? T(2 * c.numerator[0] / c.denominator[0]) : ceiling),
+        strain_limit_(strain_limit) {
+    for (double a : c.numerator)
+      if (!std::isfinite(a)) throw invalid_parameter("Eq. 12 numerator coefficient", a, "finite");
+    for (double b : c.denominator)
+      if (!std::isfinite(b)) throw invalid_parameter("Eq. 12 denominator coefficient", b, "finite");
+    detail::require_bounds(floor_, ceiling_);
+    detail::require_positive("strain_limit", strain_limit);
+  }
+
+  /// Eq. 12 exactly as printed, with no clamping (for plots and tests); evaluated in double.
+  double raw(double strain) const noexcept {
+    const double e2 = strain * strain;
+    const auto& a = c_.numerator;
+    const auto& b = c_.denominator;
+    const double num = a[0] + e2 * (a[1] + e2 * a[2]);
+    const double den = b[0] + e2 * (b[1] + e2 * (b[2] + e2 * b[3]));
+    return num / den;
+  }
+
+  /// The strength handed to the laws: finite and within [floor, ceiling].
+  T operator()(T strain) const noexcept {
+    const double e = std::min(std::abs(double(strain)), double(strain_limit_));
+    return detail::clamp_strength(T(raw(e)), floor_, ceiling_);
+  }
+
+  T floor() const noexcept { return floor_; }
+  T ceiling() const noexcept { return ceiling_; }
+
+ private:
+  Coefficients c_;
+  T floor_;
+  T ceiling_;
+  T strain_limit_;
+};
+
+/// Any callable of a scene variable, with the same clamping as Eq12Strength.
+template <class T, class F>
+class CallableStrength {
+ public:
+  CallableStrength(F f, T floor, T ceiling) : f_(std::move(f)), floor_(floor), ceiling_(ceiling) {
+    detail::require_bounds(floor, ceiling);
+  }
+  T operator()(T x) const { return detail::clamp_strength(T(f_(x)), floor_, ceiling_); }
+
+ private:
+  F f_;
+  T floor_;
+  T ceiling_;
+};
+
+template <class T, class F>
+CallableStrength<T, F> make_strength(F f, T floor, T ceiling) {
+  return CallableStrength<T, F>(std::move(f), floor, ceiling);
+}
+
+}  // namespace microcontact
