@@ -1,10 +1,10 @@
 find_package(Catch2 2 REQUIRED)
 include(Catch)
 
-# One executable for the whole suite; each file holds the tests of one law or concept.
-add_executable(microcontact_tests
-  test_main.cpp
-  test_smoke.cpp
-)
-target_link_libraries(microcontact_tests PRIVATE microcontact::microcontact microcontact_strict Catch2::Catch2)
-catch_discover_tests(microcontact_tests PROPERTIES FAIL_REGULAR_EXPRESSION "No tests ran")
+# One folder per concern; each builds its own test executable.
+add_subdirectory(laws)          # the contact laws, Eqs. 1-12, energy identities
+add_subdirectory(contact_path)  # the command-line tool: interface and bad input
+add_subdirectory(install)       # find_package and add_subdirectory from a consumer project
+add_subdirectory(integrator)    # the reference 2D integrator: closed-form answers
+add_subdirectory(biaxial)       # the biaxial example end to end (quick mode)
+add_subdirectory(stability)     # numerical stability (long sweeps carry the label "long")

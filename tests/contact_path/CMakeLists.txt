@@ -1,0 +1,1 @@
+# tests/contact_path
