@@ -1,0 +1,105 @@
+// contact_path: drives one contact of An et al. (2018) through a prescribed relative-displacement
+// path read from CSV and prints its response as CSV (docs/contact_path.md).
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <iostream>
+#include <vector>
+
+#include "microcontact/microcontact.hpp"
+#include "options.hpp"
+#include "path_csv.hpp"
+
+namespace {
+
+using namespace microcontact;
+using contact_path::Options;
+using contact_path::PathRow;
+
+/// The whole run for one composed law: the loop is compiled once per --rolling choice.
+template <class Law>
+int run(const Options& o, const std::vector<PathRow>& path) {
+  const Law law(o.parameters);
+  const ConstantStrength<double> constant(o.bond_strength);
+  const Eq12Strength<double> eq12;
+  typename Law::State state{};
+  if (!o.unbonded) Law::install_bond(state);
+  EnergyLedger<double> ledger;
+
+  std::printf("un,us,theta,eps,fn,fs,m,rnb,bonded,failure,e_strain,e_slip,e_roll,e_bond,work\n");
+  PathRow previous;  // the contact starts at zero displacement and zero force
+  Response<double> force;
+  double work = 0;
+  for (const PathRow& row : path) {
+    Increment<double> in;
+    in.overlap = row.un;
+    in.d_shear = row.us - previous.us;
+    in.d_rotation = row.theta - previous.theta;
+    StepContext<double> step;
+    step.bond_strength = o.eq12 ? eq12(row.eps) : constant();  // R_nb: once per step
+    const Response<double> next = law.update(state, in, step, ledger);
+    // Trapezoid rule along the path: the work of this step at the mean of the forces before and after it.
+    work += 0.5 * ((force.fn + next.fn) * (row.un - previous.un) + (force.fs + next.fs) * in.d_shear +
+                   (force.m + next.m) * in.d_rotation);
+    force = next;
+    previous = row;
+    std::printf("%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%d,%s,%.10g,%.10g,%.10g,%.10g,%.10g\n", row.un, row.us,
+                row.theta, row.eps, next.fn, next.fs, next.m, step.bond_strength, Law::bonded(state) ? 1 : 0,
+                to_string(Law::failure(state)), law.stored_energy(state), ledger.slip, ledger.rolling,
+                ledger.bond_total(), work);
+  }
+  if (std::fflush(stdout) != 0 || std::ferror(stdout)) {
+    std::fprintf(stderr, "contact_path: cannot write the output: %s\n", std::strerror(errno));
+    return 1;
+  }
+  return 0;
+}
+
+template <template <class> class Rolling>
+using BondedLaw = ContactLaw<double, BondedNormal, BondedTangential, Rolling>;
+
+int dispatch(const Options& o, const std::vector<PathRow>& path) {
+  switch (o.rolling) {
+    case contact_path::RollingLaw::none:
+      return run<BondedLaw<NoRolling>>(o, path);
+    case contact_path::RollingLaw::plastic:
+      return run<BondedLaw<PlasticRolling>>(o, path);
+    case contact_path::RollingLaw::nonlinear:
+      return run<BondedLaw<NonlinearRolling>>(o, path);
+    case contact_path::RollingLaw::simplified:
+      break;
+  }
+  return run<BondedLaw<SimplifiedRolling>>(o, path);
+}
+
+std::vector<PathRow> read_input(const std::string& path) {
+  if (path == "-") return contact_path::read_path(std::cin, "<stdin>");
+  std::ifstream file(path);
+  if (!file) throw contact_path::input_error("cannot open '" + path + "': " + std::strerror(errno));
+  return contact_path::read_path(file, path);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<PathRow> path;
+  Options options;
+  try {
+    options = contact_path::parse_options(argc, argv);
+    if (options.help) {
+      std::fputs(contact_path::usage(), stdout);
+      return 0;
+    }
+    // Every parameter is checked by the library, whichever law runs: the Eq. 9 law reads them all.
+    ConstantStrength<double>{options.bond_strength};
+    BondedNonlinearContact<double>{options.parameters};
+    path = read_input(options.path);  // the whole input, validated before any output
+  } catch (const invalid_parameter& e) {
+    std::fprintf(stderr, "contact_path: %s: %s\n", contact_path::option_for_parameter(e.name()).c_str(), e.what());
+    return 2;
+  } catch (const contact_path::input_error& e) {
+    std::fprintf(stderr, "contact_path: %s\n", e.what());
+    return 2;
+  }
+  return dispatch(options, path);
+}

@@ -1,0 +1,28 @@
+/// @brief Text helpers shared by the option parser and the CSV reader of contact_path (docs/contact_path.md).
+#pragma once
+
+#include <cerrno>
+#include <cstdlib>
+#include <string>
+
+namespace contact_path {
+
+/// `text` without leading and trailing blanks (spaces, tabs, and the '\r' of CRLF files).
+inline std::string trim(const std::string& text) {
+  const char* blanks = " \t\r";
+  const auto first = text.find_first_not_of(blanks);
+  if (first == std::string::npos) return {};
+  return text.substr(first, text.find_last_not_of(blanks) - first + 1);
+}
+
+/// True when all of `text` is one number (strtod syntax, so "nan" and "inf" parse too:
+/// callers that need a finite value check it). Overflow parses as +-inf.
+inline bool parse_number(const std::string& text, double& value) {
+  if (text.empty()) return false;
+  char* end = nullptr;
+  errno = 0;
+  value = std::strtod(text.c_str(), &end);
+  return end == text.c_str() + text.size();
+}
+
+}  // namespace contact_path
