@@ -1,0 +1,118 @@
+// Per-contact update cost of each composition of parts, on a batch of 1e5 contacts in the
+// steady state of a quasi-static DEM step (docs/performance.md, "Per-contact update cost").
+// Names: BM_contact/<composition>/<scalar> and BM_handwritten/minimal/<scalar>, scalar double or float.
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "contact_batch.hpp"
+#include "handwritten_minimal.hpp"
+#include "microcontact/contact_law.hpp"
+
+namespace microcontact::bench {
+namespace {
+
+template <class T>
+Parameters<T> table3() {
+  Parameters<T> p;  // Table 3 defaults, with dashpots for the compositions that have them
+  p.damping_normal = T(0.05);
+  p.damping_shear = T(0.05);
+  return p;
+}
+
+/// One batch per scalar, made once: every benchmark starts from the same contacts.
+template <class T>
+const ContactBatch<T>& shared_batch() {
+  static const ContactBatch<T> batch = make_batch<T>(table3<double>());
+  return batch;
+}
+
+/// The timed kernel: one step of every contact of the batch. Not inlined, so that its code can be
+/// read alone (objdump -d --no-show-raw-insn microcontact_bench | c++filt, look for `sweep`). The ledger
+/// is a local copy, as a host would keep one per thread and sweep.
+template <class Law, class Ledger>
+[[gnu::noinline]] void sweep(const Law& law, const StepIncrements<typename Law::Scalar>& steps,
+                             const StepContext<typename Law::Scalar>& context, std::vector<typename Law::State>& states,
+                             std::vector<Response<typename Law::Scalar>>& out, Ledger& ledger) {
+  constexpr bool dashpots = Law::DampingPart::present;
+  Ledger local = ledger;
+  const std::size_t n = states.size();
+  for (std::size_t i = 0; i < n; ++i) out[i] = law.update(states[i], steps.template at<dashpots>(i), context, local);
+  ledger = local;
+}
+
+template <class Law, class Ledger>
+void BM_law(benchmark::State& bm) {
+  using T = typename Law::Scalar;
+  const ContactBatch<T>& batch = shared_batch<T>();
+  const Law law(table3<T>());
+  const std::size_t n = batch.size();
+  std::vector<typename Law::State> states(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (batch.regime[i] == Regime::bonded) law.install_bond(states[i]);
+    law.update(states[i], batch.preload[i], batch.context);
+  }
+  std::vector<Response<T>> out(n);
+  Ledger ledger{};
+  int phase = 0;
+  for (auto _ : bm) {
+    sweep(law, batch.steps[phase], batch.context, states, out, ledger);
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+    phase ^= 1;
+  }
+  benchmark::DoNotOptimize(ledger);
+
+  // The mix after the run (untimed): the bonds still intact, and the unbonded contacts at the Coulomb limit.
+  const T mu = table3<T>().mu;
+  std::size_t bonded = 0, sliding = 0;
+  for (const auto& s : states) {
+    const T fn = law.normal_force(s);
+    if (law.bonded(s))
+      ++bonded;
+    else if (fn > T(0) && std::abs(law.shear_force(s)) >= mu * fn * (T(1) - 8 * std::numeric_limits<T>::epsilon()))
+      ++sliding;
+  }
+  bm.SetItemsProcessed(bm.iterations() * std::int64_t(n));
+  bm.counters["per_contact"] =
+      benchmark::Counter(double(n), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  bm.counters["state_bytes"] = double(sizeof(typename Law::State));
+  bm.counters["bonded"] = double(bonded) / double(n);
+  bm.counters["sliding"] = double(sliding) / double(n);
+}
+
+template <class Law, class Ledger>
+void add(const std::string& name, const char* scalar) {
+  benchmark::RegisterBenchmark((name + "/" + scalar).c_str(), &BM_law<Law, Ledger>);
+}
+
+/// The compositions: the five that issue 2 names, and the steps between them for the cost table.
+template <class T>
+void add_all(const char* scalar) {
+  add<HandwrittenMinimal<T>, NullLedger>("BM_handwritten/minimal", scalar);
+  add<ContactLaw<T, LinearNormal, CoulombTangential>, NullLedger>("BM_contact/minimal", scalar);
+  add<ContactLaw<T, LinearNormal, CoulombTangential, PlasticRolling>, NullLedger>("BM_contact/plastic_rolling", scalar);
+  add<ContactLaw<T, LinearNormal, CoulombTangential, SimplifiedRolling>, NullLedger>("BM_contact/bonded_rolling",
+                                                                                     scalar);
+  add<ContactLaw<T, BondedNormal, BondedTangential, SimplifiedRolling>, NullLedger>("BM_contact/full_noledger", scalar);
+  add<ContactLaw<T, BondedNormal, BondedTangential, SimplifiedRolling>, EnergyLedger<T>>("BM_contact/full", scalar);
+  add<ContactLaw<T, BondedNormal, BondedTangential, NonlinearRolling>, EnergyLedger<T>>("BM_contact/nonlinear", scalar);
+  add<ContactLaw<T, BondedNormal, BondedTangential, SimplifiedRolling, ViscousDamping>, EnergyLedger<T>>(
+      "BM_contact/full_damped", scalar);
+}
+
+}  // namespace
+}  // namespace microcontact::bench
+
+int main(int argc, char** argv) {
+  microcontact::bench::add_all<double>("double");
+  microcontact::bench::add_all<float>("float");
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
