@@ -1,0 +1,167 @@
+/// @brief Command-line options of the biaxial example, validated at the boundary (docs/biaxial.md).
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace biaxial {
+
+/// A bad command line: the message names the option. main() exits with status 2.
+struct usage_error : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+enum class Model { nonlinear, linear };
+enum class RollingLaw { none, plastic, simplified, nonlinear };
+enum class Scalar { float64, float32 };
+
+struct Options {
+  Model model = Model::nonlinear;  ///< nonlinear: R_nb from Eq. 12 at the axial strain; linear: 10 kN
+  double eta = 1.0;                ///< K_n / K_s, with K_s held at 620 MN/m
+  double mu = 0.3;                 ///< friction coefficient (Table 3)
+  RollingLaw rolling = RollingLaw::simplified;
+  int particles = 6000;
+  std::uint64_t seed = 1;
+  double strain_end = 0.15;
+  std::string out = "out/biaxial";
+  bool quick = false;
+  Scalar scalar = Scalar::float64;
+  bool ledger = true;
+  double dt_fraction = 0.2;       ///< time step / smallest critical step of one contact
+  double width = 0;               ///< contact width B, m; 0 = beta x mean radius
+  double beta = 1.0;              ///< B = beta r_mean
+  double inertial_number = 1e-3;  ///< target I at the confining pressure: sets the strain rate
+  double local_damping = 0.7;     ///< Cundall's local damping coefficient
+  double confining_mpa = 0.2;
+  double porosity = 0.18;  ///< porosity the disk sizes are scaled to (2D)
+  bool help = false;
+};
+
+inline const char* usage_text() {
+  return "usage: biaxial [--model nonlinear|linear] [--eta X] [--mu X] [--rolling none|plastic|simplified|nonlinear]\n"
+         "               [--particles N] [--seed N] [--strain-end X] [--out DIR] [--quick]\n"
+         "               [--scalar double|float] [--ledger on|off] [--dt-fraction X] [--width B | --beta X]\n"
+         "               [--inertial-number X] [--damping X] [--confining MPA] [--porosity X]\n"
+         "The paper's biaxial test (An et al. 2018, section 2.4); see docs/biaxial.md.\n";
+}
+
+namespace detail {
+inline double parse_number(const std::string& option, const std::string& text) {
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (text.empty() || *end != '\0' || !std::isfinite(v))
+    throw usage_error("option " + option + ": '" + text + "' is not a finite number");
+  return v;
+}
+
+inline void require(bool ok, const std::string& option, const std::string& text, const char* range) {
+  if (!ok) throw usage_error("option " + option + ": '" + text + "' must be " + range);
+}
+
+template <class E>
+E parse_choice(const std::string& option, const std::string& text, std::initializer_list<std::pair<const char*, E>> c) {
+  std::string names;
+  for (const auto& [name, value] : c) {
+    if (text == name) return value;
+    names += names.empty() ? name : std::string("|") + name;
+  }
+  throw usage_error("option " + option + ": '" + text + "' must be one of " + names);
+}
+}  // namespace detail
+
+/// Parses argv; throws usage_error naming the option on anything unknown, missing or out of range.
+/// `--quick` sets 1000 particles unless --particles is given.
+inline Options parse_options(int argc, const char* const* argv) {
+  Options o;
+  bool particles_given = false;
+  for (int i = 1; i < argc; ++i) {
+    const std::string option = argv[i];
+    const auto value = [&]() -> std::string {
+      if (i + 1 >= argc) throw usage_error("option " + option + " needs a value");
+      return argv[++i];
+    };
+    const auto number = [&](const char* range, auto ok) {
+      const std::string text = value();
+      const double v = detail::parse_number(option, text);
+      detail::require(ok(v), option, text, range);
+      return v;
+    };
+    using detail::parse_choice;
+    if (option == "--help" || option == "-h") {
+      o.help = true;
+    } else if (option == "--quick") {
+      o.quick = true;
+    } else if (option == "--model") {
+      o.model = parse_choice<Model>(option, value(), {{"nonlinear", Model::nonlinear}, {"linear", Model::linear}});
+    } else if (option == "--rolling") {
+      o.rolling = parse_choice<RollingLaw>(option, value(),
+                                           {{"none", RollingLaw::none},
+                                            {"plastic", RollingLaw::plastic},
+                                            {"simplified", RollingLaw::simplified},
+                                            {"nonlinear", RollingLaw::nonlinear}});
+    } else if (option == "--scalar") {
+      o.scalar = parse_choice<Scalar>(option, value(), {{"double", Scalar::float64}, {"float", Scalar::float32}});
+    } else if (option == "--ledger") {
+      o.ledger = parse_choice<bool>(option, value(), {{"on", true}, {"off", false}});
+    } else if (option == "--eta") {
+      o.eta = number("> 0", [](double v) { return v > 0; });
+    } else if (option == "--mu") {
+      o.mu = number(">= 0", [](double v) { return v >= 0; });
+    } else if (option == "--particles") {
+      const double v =
+          number("an integer in [50, 1000000]", [](double v) { return v >= 50 && v <= 1e6 && v == std::floor(v); });
+      o.particles = int(v);
+      particles_given = true;
+    } else if (option == "--seed") {
+      const std::string text = value();
+      char* end = nullptr;
+      o.seed = std::strtoull(text.c_str(), &end, 10);
+      detail::require(!text.empty() && *end == '\0' && text[0] != '-', option, text, "a non-negative integer");
+    } else if (option == "--strain-end") {
+      o.strain_end = number("in (0, 0.3]", [](double v) { return v > 0 && v <= 0.3; });
+    } else if (option == "--out") {
+      o.out = value();
+      detail::require(!o.out.empty(), option, o.out, "a directory name");
+    } else if (option == "--dt-fraction") {
+      o.dt_fraction = number("in (0, 1]", [](double v) { return v > 0 && v <= 1; });
+    } else if (option == "--width") {
+      o.width = number("> 0 (m)", [](double v) { return v > 0; });
+    } else if (option == "--beta") {
+      o.beta = number("> 0", [](double v) { return v > 0; });
+    } else if (option == "--inertial-number") {
+      o.inertial_number = number("in (0, 0.1]", [](double v) { return v > 0 && v <= 0.1; });
+    } else if (option == "--damping") {
+      o.local_damping = number("in [0, 1)", [](double v) { return v >= 0 && v < 1; });
+    } else if (option == "--confining") {
+      o.confining_mpa = number("> 0 (MPa)", [](double v) { return v > 0; });
+    } else if (option == "--porosity") {
+      o.porosity = number("in [0.1, 0.5]", [](double v) { return v >= 0.1 && v <= 0.5; });
+    } else {
+      throw usage_error("unknown option '" + option + "'");
+    }
+  }
+  if (o.quick && !particles_given) o.particles = 1000;
+  return o;
+}
+
+inline const char* to_string(Model m) { return m == Model::linear ? "linear" : "nonlinear"; }
+inline const char* to_string(RollingLaw r) {
+  switch (r) {
+    case RollingLaw::none:
+      return "none";
+    case RollingLaw::plastic:
+      return "plastic";
+    case RollingLaw::simplified:
+      return "simplified";
+    case RollingLaw::nonlinear:
+      return "nonlinear";
+  }
+  return "?";
+}
+inline const char* to_string(Scalar s) { return s == Scalar::float32 ? "float" : "double"; }
+
+}  // namespace biaxial

@@ -1,0 +1,147 @@
+/// @brief Pictures of the sample as SVG: force chains and microcracks by failure mode (Figs. 14-15, docs/biaxial.md).
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "microcontact/failure.hpp"
+#include "svg.hpp"
+
+namespace biaxial {
+
+/// What the pictures need of the scene at one instant, in m and N.
+struct Snapshot {
+  double strain = 0;                                ///< axial strain, fraction
+  double left = 0, right = 0, bottom = 0, top = 0;  ///< wall positions, m
+  struct Disk {
+    double x, y, r;
+  };
+  struct Force {
+    double x1, y1, x2, y2, fn;  ///< centre to centre; fn > 0 compression
+  };
+  struct Crack {
+    double x, y;
+    microcontact::Failure mode;
+  };
+  std::vector<Disk> disks;
+  std::vector<Force> forces;
+  std::vector<Crack> cracks;
+};
+
+namespace detail {
+/// Frame shared by both pictures: the domain [x0, x1] x [y0, y1] (m) drawn at `scale` px/m, y up.
+struct Frame {
+  double x0, y0, scale, margin_left, margin_top, height_px;
+  double px(double x) const { return margin_left + (x - x0) * scale; }
+  double py(double y) const { return margin_top + height_px - (y - y0) * scale; }
+};
+
+inline Frame frame_for(const Snapshot& s, double width_px) {
+  const double w = s.right - s.left;
+  const double scale = width_px / w;
+  return {s.left, s.bottom, scale, 20, 50, (s.top - s.bottom) * scale};
+}
+
+inline void draw_walls(Svg& svg, const Snapshot& s, const Frame& f) {
+  svg.rect(f.px(s.left), f.py(s.top), (s.right - s.left) * f.scale, (s.top - s.bottom) * f.scale, "none", "#333", 3);
+}
+
+inline std::string percent(double strain) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.0f", 100 * strain);
+  return b;
+}
+}  // namespace detail
+
+/// Force chains: one line between the centres of each contact, its thickness proportional to |F_n|
+/// (the largest as wide as a mean diameter), compression dark blue, tension red. Forces under 1 % of the
+/// largest are left out (they would be thinner than a hairline).
+inline void write_force_chains(const Snapshot& s, const std::string& path, double width_px = 320) {
+  const auto f = detail::frame_for(s, width_px);
+  const double legend = 60;
+  Svg svg(width_px + 40 + 150, f.height_px + 50 + legend);
+  double largest = 0;
+  for (const auto& c : s.forces) largest = std::max(largest, std::abs(c.fn));
+  double mean_r = 0;
+  for (const auto& d : s.disks) mean_r += d.r;
+  // the largest force gets a line as wide as a mean disk's diameter
+  const double thick = s.disks.empty() ? 3.0 : 2 * mean_r / double(s.disks.size()) * f.scale;
+  svg.text(width_px / 2 + 20, 22, "Force chains at " + detail::percent(s.strain) + " % axial strain", 15, "middle");
+  svg.text(width_px / 2 + 20, 40, "line width proportional to |F_n|", 11, "middle");
+  const std::array<std::pair<bool, const char*>, 2> kinds{{{true, "#1b3a8c"}, {false, "#d62728"}}};
+  for (const auto& [compression, colour] : kinds) {
+    svg.open_group(std::string("stroke=\"") + colour + "\" stroke-linecap=\"round\"");
+    for (const auto& c : s.forces) {
+      if ((c.fn > 0) != compression || std::abs(c.fn) < 0.01 * largest) continue;
+      svg.line(f.px(c.x1), f.py(c.y1), f.px(c.x2), f.py(c.y2), "", std::max(0.15, thick * std::abs(c.fn) / largest));
+    }
+    svg.close_group();
+  }
+  detail::draw_walls(svg, s, f);
+  const double lx = width_px + 50, ly = 80;
+  svg.line(lx, ly, lx + 30, ly, "#1b3a8c", 4);
+  svg.text(lx + 36, ly + 4, "compression", 12);
+  svg.line(lx, ly + 22, lx + 30, ly + 22, "#d62728", 4);
+  svg.text(lx + 36, ly + 26, "tension", 12);
+  char b[64];
+  std::snprintf(b, sizeof b, "max |F_n| = %.0f N", largest);
+  svg.text(lx, ly + 52, b, 12);
+  svg.write(path);
+}
+
+/// Colours of the failure modes (index = Failure).
+inline const char* mode_colour(microcontact::Failure m) {
+  switch (m) {
+    case microcontact::Failure::tension:
+      return "#d62728";
+    case microcontact::Failure::shear:
+      return "#1f77b4";
+    case microcontact::Failure::rolling:
+      return "#2ca02c";
+    case microcontact::Failure::none:
+      break;
+  }
+  return "#888";
+}
+
+/// Microcracks: the disks in light grey and a dot at the contact point of each broken bond,
+/// coloured by failure mode, with a legend that counts each mode.
+inline void write_microcracks(const Snapshot& s, const std::string& path, double width_px = 320) {
+  const auto f = detail::frame_for(s, width_px);
+  Svg svg(width_px + 40 + 150, f.height_px + 110);
+  svg.text(width_px / 2 + 20, 22, "Microcracks at " + detail::percent(s.strain) + " % axial strain", 15, "middle");
+  svg.text(width_px / 2 + 20, 40, "dots: broken bonds by failure mode", 11, "middle");
+  svg.open_group("fill=\"#e6e6e6\"");
+  for (const auto& d : s.disks) svg.circle(f.px(d.x), f.py(d.y), d.r * f.scale, "");
+  svg.close_group();
+  std::array<int, microcontact::failure_mode_count> count{};
+  const double dot = std::max(1.2, 0.45 * (s.disks.empty() ? 1e-3 : s.disks.front().r) * f.scale);
+  for (const auto mode :
+       {microcontact::Failure::tension, microcontact::Failure::shear, microcontact::Failure::rolling}) {
+    svg.open_group(std::string("fill=\"") + mode_colour(mode) + "\"");
+    for (const auto& c : s.cracks)
+      if (c.mode == mode) {
+        svg.circle(f.px(c.x), f.py(c.y), dot, "");
+        ++count[int(mode)];
+      }
+    svg.close_group();
+  }
+  detail::draw_walls(svg, s, f);
+  const double lx = width_px + 50, ly = 80;
+  int row = 0;
+  for (const auto mode :
+       {microcontact::Failure::tension, microcontact::Failure::shear, microcontact::Failure::rolling}) {
+    svg.circle(lx + 6, ly + 22 * row, 5, mode_colour(mode));
+    svg.text(lx + 18, ly + 22 * row + 4,
+             std::string(microcontact::to_string(mode)) + ": " + std::to_string(count[int(mode)]), 12);
+    ++row;
+  }
+  svg.text(lx, ly + 22 * row + 8, "total: " + std::to_string(s.cracks.size()), 12);
+  svg.write(path);
+}
+
+}  // namespace biaxial
