@@ -1,0 +1,464 @@
+/// @brief The reference 2D integrator: disks and rigid walls under a microcontact law, with its energy budget
+/// (docs/integrator.md).
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+#include "dem2d/cell_list.hpp"
+#include "dem2d/contact_list.hpp"
+#include "dem2d/energy.hpp"
+#include "dem2d/microcrack.hpp"
+#include "dem2d/particles.hpp"
+#include "dem2d/wall.hpp"
+#include "microcontact/contact_law.hpp"
+#include "microcontact/error.hpp"
+#include "microcontact/kinematics.hpp"
+#include "microcontact/ledger.hpp"
+#include "microcontact/time_step.hpp"
+
+namespace dem2d {
+
+/// The default wall law: linear normal spring, frictionless, no rolling resistance.
+template <class T>
+using FrictionlessWall = microcontact::ContactLaw<T, microcontact::LinearNormal, microcontact::NoTangential>;
+
+/// Scene settings. Changing them between steps is allowed.
+template <class T>
+struct Settings {
+  T thickness = T(1);                       ///< disk thickness, m (PFC2D's unit thickness)
+  T time_step = T(0);                       ///< s; 0: `safety` x critical_time_step(), fixed at the first step
+  T safety = T(0.2);                        ///< fraction of the critical step of the stiffest contact
+  T local_damping = T(0.7);                 ///< Cundall's alpha (PFC's default 0.7; 0 for energy tests)
+  Vector2<T> gravity = Vector2<T>::Zero();  ///< body force per unit mass, m/s^2
+  T skin = T(0);                            ///< neighbour-list skin, m; 0: half the smallest radius
+};
+
+/// Disks and walls advanced by centred differences (PFC's scheme, docs/integrator.md):
+///   v(t + dt/2) = v(t - dt/2) + dt F(t) / m,   x(t + dt) = x(t) + dt v(t + dt/2),
+/// with the contact increments of step t taken as v(t - dt/2) dt (microcontact::disk_disk, disk_wall).
+/// PairLaw and WallLaw are microcontact::ContactLaw compositions of one scalar; Ledger is
+/// microcontact::NullLedger (no energy tallies at all) or microcontact::EnergyLedger<double>.
+template <class PairLaw, class WallLaw = FrictionlessWall<typename PairLaw::Scalar>,
+          class Ledger = microcontact::NullLedger>
+class World {
+ public:
+  using Scalar = typename PairLaw::Scalar;
+  using T = Scalar;
+  using PairState = typename PairLaw::State;
+  using WallState = typename WallLaw::State;
+  static_assert(std::is_same_v<T, typename WallLaw::Scalar>, "pair and wall laws must share the scalar");
+
+  explicit World(PairLaw pair_law = PairLaw{}, WallLaw wall_law = WallLaw{}, Settings<T> settings = {})
+      : pair_law_(pair_law), wall_law_(wall_law), settings_(settings) {}
+
+  // --- scene -----------------------------------------------------------------------------------------------
+
+  Particles<T>& particles() noexcept { return particles_; }
+  const Particles<T>& particles() const noexcept { return particles_; }
+  /// Adds a disk at rest (mass from `density` and the thickness); returns its index.
+  std::size_t add_disk(T x, T y, T radius, T density) {
+    dirty_ = true;
+    return particles_.add(x, y, radius, density, settings_.thickness);
+  }
+  /// Sets a radius (mass and inertia follow), e.g. for radius expansion during generation.
+  void set_radius(std::size_t i, T radius) {
+    dirty_ = true;
+    particles_.set_radius(i, radius, settings_.thickness);
+  }
+  /// Adds a wall through `point` with `normal` (normalised here) pointing into the domain; returns its index.
+  std::size_t add_wall(const Vector2<T>& point, const Vector2<T>& normal) {
+    microcontact::detail::require_positive("wall normal length", normal.norm());
+    RigidWall<T> w;
+    w.point = point;
+    w.normal = normal.normalized();
+    walls_.push_back(w);
+    moved_velocity_.push_back(Vector2<T>::Zero());
+    previous_force_.push_back(Vector2<T>::Zero());
+    dirty_ = true;
+    return walls_.size() - 1;
+  }
+  std::vector<RigidWall<T>>& walls() noexcept { return walls_; }
+  const std::vector<RigidWall<T>>& walls() const noexcept { return walls_; }
+  /// Removes the disks with `remove[i]` true (e.g. floating ones) and their contacts; indices shift down.
+  void remove_particles(const std::vector<bool>& remove) {
+    if (remove.size() != particles_.size())
+      throw microcontact::invalid_parameter("remove mask size", double(remove.size()), "the number of disks");
+    std::vector<bool> keep(remove.size());
+    for (std::size_t i = 0; i < remove.size(); ++i) keep[i] = !remove[i];
+    const std::vector<long> index = particles_.compact(keep);
+    std::vector<long> same(walls_.size());
+    for (std::size_t w = 0; w < same.size(); ++w) same[w] = long(w);
+    pairs_.renumber(index, index);
+    wall_contacts_.renumber(index, same);
+    dirty_ = true;
+  }
+
+  Settings<T>& settings() noexcept { return settings_; }
+  const Settings<T>& settings() const noexcept { return settings_; }
+  const PairLaw& pair_law() const noexcept { return pair_law_; }
+  const WallLaw& wall_law() const noexcept { return wall_law_; }
+
+  /// R_nb for the coming steps, N (the host evaluates Eq. 12 at the current strain once per step).
+  void set_bond_strength(T value) {
+    microcontact::detail::require_non_negative("bond_strength", value);
+    context_.bond_strength = value;
+  }
+  const microcontact::StepContext<T>& context() const noexcept { return context_; }
+
+  // --- time --------------------------------------------------------------------------------------------------
+
+  /// The critical step of the stiffest contact: the smallest disk against another like it and against
+  /// a wall (microcontact::critical_time_step). A packing needs `safety` on top (docs/integrator.md).
+  T critical_time_step() const {
+    if (particles_.size() == 0) throw microcontact::invalid_parameter("disk count", 0.0, "> 0");
+    const std::size_t k =
+        std::size_t(std::min_element(particles_.mass.begin(), particles_.mass.end()) - particles_.mass.begin());
+    const auto disk = microcontact::Body<T>::disk(particles_.mass[k], particles_.radius[k]);
+    return std::min(microcontact::critical_time_step(disk, disk, pair_law_),
+                    microcontact::critical_time_step(disk, microcontact::Body<T>::wall(), wall_law_));
+  }
+  /// The step in use, s (fixed at the first step when Settings::time_step is 0).
+  T time_step() const {
+    return settings_.time_step > T(0) ? settings_.time_step : settings_.safety * critical_time_step();
+  }
+  std::uint64_t steps() const noexcept { return steps_; }
+  double time() const noexcept { return time_; }
+
+  /// Advances one step: forces at x(t), velocities to t + dt/2, positions to t + dt.
+  void step();
+  void run(std::uint64_t n) {
+    for (std::uint64_t k = 0; k < n; ++k) step();
+  }
+
+  // --- contacts and bonds --------------------------------------------------------------------------------
+
+  const std::vector<Contact<PairState>>& pair_contacts() const noexcept { return pairs_.contacts(); }
+  const std::vector<Contact<WallState>>& wall_contacts() const noexcept { return wall_contacts_.contacts(); }
+  /// Installs a bond on every disk-disk contact with overlap > -gap (a broken bond never re-forms);
+  /// returns the number of bonded contacts. Call after a step (the contact list must be current).
+  std::size_t install_bonds(T gap = T(0));
+  /// Contacts per disk that carry force or a bond (disk-disk and disk-wall), from the last step.
+  std::vector<int> coordination() const;
+  /// Number of rebuilds of the neighbour lists so far.
+  std::uint64_t rebuilds() const noexcept { return rebuilds_; }
+
+  /// Bond breaks so far, by microcontact::Failure, and each one's place and step.
+  const std::array<std::uint64_t, microcontact::failure_mode_count>& failures() const noexcept { return failures_; }
+  const std::vector<Microcrack<T>>& microcracks() const noexcept { return cracks_; }
+
+  // --- walls ---------------------------------------------------------------------------------------------
+
+  /// The length over which wall w's stress is measured, m (RigidWall::length_between or length).
+  T wall_length(std::size_t w) const {
+    const RigidWall<T>& wall = walls_.at(w);
+    const int a = wall.length_between[0], b = wall.length_between[1];
+    if (a < 0 || b < 0) return wall.length;
+    return std::abs(
+        (walls_.at(std::size_t(b)).point - walls_.at(std::size_t(a)).point).dot(walls_[std::size_t(a)].normal));
+  }
+  /// Compressive stress on wall w from the last step, Pa.
+  T wall_stress(std::size_t w) const { return walls_.at(w).stress(wall_length(w), settings_.thickness); }
+
+  // --- energy --------------------------------------------------------------------------------------------
+
+  const Ledger& ledger() const noexcept { return ledger_; }
+  /// The energy budget now (docs/integrator.md); O(N + contacts).
+  Energy energy() const;
+  /// Restarts the tallies here: boundary, gravity and damping work and the ledger to zero, and
+  /// Energy::initial to the present stored + kinetic energy. Done automatically before the first step.
+  void reset_energy();
+
+ private:
+  template <class Law, class State>
+  static bool idle(const State& s) noexcept {
+    return !Law::bonded(s) && Law::normal_force(s) == 0 && Law::shear_force(s) == 0 && Law::moment(s) == 0;
+  }
+  microcontact::Disk<T> disk(std::size_t i) const noexcept {
+    microcontact::Disk<T> d;
+    d.position = {particles_.x[i], particles_.y[i]};
+    d.velocity = {particles_.vx[i], particles_.vy[i]};
+    d.spin = particles_.spin[i];
+    d.radius = particles_.radius[i];
+    d.mass = particles_.mass[i];
+    return d;
+  }
+  template <class Law>
+  microcontact::Response<T> update(const Law& law, typename Law::State& s, const microcontact::ContactGeometry<T>& g,
+                                   const Vector2<T>& base, T arm);
+  void rebuild();
+  void pair_forces();
+  void wall_forces();
+  void move_walls(T dt);
+  void move_particles(T dt);
+
+  PairLaw pair_law_;
+  WallLaw wall_law_;
+  Settings<T> settings_;
+  microcontact::StepContext<T> context_{};
+  Particles<T> particles_;
+  std::vector<RigidWall<T>> walls_;
+  std::vector<Vector2<T>> moved_velocity_;  ///< per wall: the velocity of the move that brought it here
+  std::vector<Vector2<T>> previous_force_;  ///< per wall: the force of the step before (trapezoid for E_w)
+
+  CellList<T> cells_;
+  std::vector<Pair> candidates_, wall_candidates_;
+  ContactList<PairState> pairs_;
+  ContactList<WallState> wall_contacts_;
+  std::vector<T> x0_, y0_;               ///< positions at the last rebuild
+  std::vector<Vector2<T>> wall_point0_;  ///< wall positions at the last rebuild
+  T skin_ = T(0);
+  bool dirty_ = true;
+  std::uint64_t rebuilds_ = 0;
+
+  Ledger ledger_{};
+  double gravity_work_ = 0, local_work_ = 0, initial_ = 0, kinetic_correction_ = 0;
+  bool tallies_started_ = false;
+  std::array<std::uint64_t, microcontact::failure_mode_count> failures_{};
+  std::vector<Microcrack<T>> cracks_;
+  std::uint64_t steps_ = 0;
+  double time_ = 0;
+};
+
+// ---------------------------------------------------------------------------------------------------------------
+
+template <class P, class W, class L>
+void World<P, W, L>::rebuild() {
+  const std::size_t n = particles_.size();
+  if (n > 0 && skin_ <= T(0)) {
+    skin_ = settings_.skin > T(0) ? settings_.skin
+                                  : T(0.5) * *std::min_element(particles_.radius.begin(), particles_.radius.end());
+  }
+  cells_.build(particles_, skin_, candidates_);
+  pairs_.merge(candidates_, [](const PairState& s) { return P::bonded(s); });
+  wall_candidates_.clear();
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t w = 0; w < walls_.size(); ++w) {
+      const T gap = (Vector2<T>(particles_.x[i], particles_.y[i]) - walls_[w].point).dot(walls_[w].normal);
+      if (gap < particles_.radius[i] + skin_) wall_candidates_.push_back({std::uint32_t(i), std::uint32_t(w)});
+    }
+  wall_contacts_.merge(wall_candidates_, [](const WallState& s) { return W::bonded(s); });
+  x0_ = particles_.x;
+  y0_ = particles_.y;
+  wall_point0_.resize(walls_.size());
+  for (std::size_t w = 0; w < walls_.size(); ++w) wall_point0_[w] = walls_[w].point;
+  dirty_ = false;
+  ++rebuilds_;
+}
+
+template <class P, class W, class L>
+template <class Law>
+microcontact::Response<typename P::Scalar> World<P, W, L>::update(const Law& law, typename Law::State& s,
+                                                                  const microcontact::ContactGeometry<T>& g,
+                                                                  const Vector2<T>& base, T arm) {
+  const microcontact::Response<T> r = law.update(s, g.increment, context_, ledger_);
+  if (r.broke != microcontact::Failure::none) {
+    ++failures_[int(r.broke)];
+    const Vector2<T> at = base + g.normal * (arm - T(0.5) * g.increment.overlap);
+    cracks_.push_back({at.x(), at.y(), r.broke, steps_});
+  }
+  return r;
+}
+
+template <class P, class W, class L>
+void World<P, W, L>::pair_forces() {
+  Particles<T>& p = particles_;
+  const T dt = context_.dt;
+  for (auto& c : pairs_.contacts()) {
+    const std::size_t i = c.i, j = c.j;
+    const T dx = p.x[j] - p.x[i], dy = p.y[j] - p.y[i], reach = p.radius[i] + p.radius[j];
+    if (dx * dx + dy * dy >= reach * reach && idle<P>(c.state)) continue;
+    const microcontact::ContactGeometry<T> g = microcontact::disk_disk(disk(i), disk(j), dt);
+    const auto r = update(pair_law_, c.state, g, Vector2<T>(p.x[i], p.y[i]), p.radius[i]);
+    const microcontact::PairLoad<T> load = microcontact::pair_load(g, r);
+    p.fx[i] += load.force_i.x();
+    p.fy[i] += load.force_i.y();
+    p.fx[j] -= load.force_i.x();
+    p.fy[j] -= load.force_i.y();
+    p.torque[i] += load.torque_i;
+    p.torque[j] += load.torque_j;
+  }
+}
+
+template <class P, class W, class L>
+void World<P, W, L>::wall_forces() {
+  Particles<T>& p = particles_;
+  const T dt = context_.dt;
+  for (auto& c : wall_contacts_.contacts()) {
+    const std::size_t i = c.i, w = c.j;
+    RigidWall<T>& wall = walls_[w];
+    const T gap = (Vector2<T>(p.x[i], p.y[i]) - wall.point).dot(wall.normal);
+    if (gap >= p.radius[i] && idle<W>(c.state)) continue;
+    const microcontact::ContactGeometry<T> g = microcontact::disk_wall(disk(i), wall.kinematic(moved_velocity_[w]), dt);
+    const auto r = update(wall_law_, c.state, g, Vector2<T>(p.x[i], p.y[i]), p.radius[i]);
+    const microcontact::PairLoad<T> load = microcontact::pair_load(g, r);
+    p.fx[i] += load.force_i.x();
+    p.fy[i] += load.force_i.y();
+    p.torque[i] += load.torque_i;
+    wall.force -= load.force_i;
+    if (r.fn > T(0)) ++wall.contacts;
+  }
+}
+
+template <class P, class W, class L>
+void World<P, W, L>::move_walls(T dt) {
+  for (std::size_t w = 0; w < walls_.size(); ++w) {
+    RigidWall<T>& wall = walls_[w];
+    // E_w: work of the wall on the particles over the last move, trapezoid rule like the laws.
+    wall.work -= double(T(0.5) * (previous_force_[w] + wall.force).dot(moved_velocity_[w]) * dt);
+    previous_force_[w] = wall.force;
+    if (wall.servo.active) {
+      const Servo<T>& s = wall.servo;
+      const T area = wall_length(w) * settings_.thickness;
+      const T gain = s.relaxation * area / (wall_law_.normal().stiffness() * T(std::max(wall.contacts, 1)) * dt);
+      const T speed = std::clamp(gain * (wall.stress(wall_length(w), settings_.thickness) - s.target_stress),
+                                 -s.max_speed, s.max_speed);
+      wall.velocity += -wall.normal * (speed + wall.velocity.dot(wall.normal));
+    }
+    moved_velocity_[w] = wall.velocity;
+    wall.point += wall.velocity * dt;
+  }
+}
+
+template <class P, class W, class L>
+void World<P, W, L>::move_particles(T dt) {
+  Particles<T>& p = particles_;
+  const T alpha = settings_.local_damping;
+  const T gx = settings_.gravity.x(), gy = settings_.gravity.y();
+  // Cundall's local damping: F -= alpha |F| sign(v) per component, with v the known half-step velocity.
+  const auto damped = [alpha](T f, T v) { return f - alpha * std::abs(f) * T((v > T(0)) - (v < T(0))); };
+  double local = 0, gravity = 0, correction = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const T m = p.mass[i];
+    const T cx = p.fx[i], cy = p.fy[i], ct = p.torque[i];  // contact force and torque
+    p.fx[i] = cx + m * gx;
+    p.fy[i] = cy + m * gy;
+    const T vx = p.vx[i] + damped(p.fx[i], p.vx[i]) * dt / m;
+    const T vy = p.vy[i] + damped(p.fy[i], p.vy[i]) * dt / p.mass[i];
+    const T w = p.spin[i] + damped(ct, p.spin[i]) * dt / p.inertia[i];
+    if constexpr (L::enabled) {
+      // Tallies at the full-step velocity (v(t - dt/2) + v(t + dt/2)) / 2: the one that makes
+      // the kinetic-energy change of a step exact (docs/integrator.md).
+      const T ax = T(0.5) * (p.vx[i] + vx), ay = T(0.5) * (p.vy[i] + vy), aw = T(0.5) * (p.spin[i] + w);
+      local += double((p.fx[i] - damped(p.fx[i], p.vx[i])) * ax + (p.fy[i] - damped(p.fy[i], p.vy[i])) * ay +
+                      (ct - damped(ct, p.spin[i])) * aw) *
+               double(dt);
+      gravity += double(m * (gx * ax + gy * ay)) * double(dt);
+      correction -= 0.5 * double(dt) * double(cx * vx + cy * vy + ct * w);
+    }
+    p.vx[i] = vx;
+    p.vy[i] = vy;
+    p.spin[i] = w;
+    p.x[i] += vx * dt;
+    p.y[i] += vy * dt;
+  }
+  if constexpr (L::enabled) {
+    local_work_ += local;
+    gravity_work_ += gravity;
+    kinetic_correction_ = correction;
+  }
+}
+
+template <class P, class W, class L>
+void World<P, W, L>::step() {
+  if (settings_.time_step <= T(0)) settings_.time_step = settings_.safety * critical_time_step();
+  const T dt = settings_.time_step;
+  context_.dt = dt;
+  if (!tallies_started_) reset_energy();
+  if (!dirty_) {
+    T shift2 = T(0), wall_shift = T(0);
+    for (std::size_t i = 0; i < particles_.size(); ++i) {
+      const T dx = particles_.x[i] - x0_[i], dy = particles_.y[i] - y0_[i];
+      shift2 = std::max(shift2, dx * dx + dy * dy);
+    }
+    for (std::size_t w = 0; w < walls_.size(); ++w)
+      wall_shift = std::max(wall_shift, std::abs((walls_[w].point - wall_point0_[w]).dot(walls_[w].normal)));
+    const T shift = std::sqrt(shift2);
+    dirty_ = T(2) * shift > skin_ || shift + wall_shift > skin_;
+  }
+  if (dirty_) rebuild();
+  std::fill(particles_.fx.begin(), particles_.fx.end(), T(0));
+  std::fill(particles_.fy.begin(), particles_.fy.end(), T(0));
+  std::fill(particles_.torque.begin(), particles_.torque.end(), T(0));
+  for (RigidWall<T>& w : walls_) {
+    w.force.setZero();
+    w.contacts = 0;
+  }
+  pair_forces();
+  wall_forces();
+  move_walls(dt);
+  move_particles(dt);
+  ++steps_;
+  time_ += double(dt);
+}
+
+template <class P, class W, class L>
+std::size_t World<P, W, L>::install_bonds(T gap) {
+  if (dirty_) rebuild();
+  const Particles<T>& p = particles_;
+  std::size_t bonded = 0;
+  for (auto& c : pairs_.contacts()) {
+    const T dx = p.x[c.j] - p.x[c.i], dy = p.y[c.j] - p.y[c.i];
+    if (p.radius[c.i] + p.radius[c.j] - std::sqrt(dx * dx + dy * dy) > -gap) P::install_bond(c.state);
+    bonded += P::bonded(c.state);
+  }
+  cracks_.reserve(cracks_.size() + bonded);
+  return bonded;
+}
+
+template <class P, class W, class L>
+std::vector<int> World<P, W, L>::coordination() const {
+  std::vector<int> count(particles_.size(), 0);
+  for (const auto& c : pairs_.contacts())
+    if (P::bonded(c.state) || P::normal_force(c.state) != T(0)) ++count[c.i], ++count[c.j];
+  for (const auto& c : wall_contacts_.contacts())
+    if (W::bonded(c.state) || W::normal_force(c.state) != T(0)) ++count[c.i];
+  return count;
+}
+
+template <class P, class W, class L>
+Energy World<P, W, L>::energy() const {
+  Energy e;
+  for (const RigidWall<T>& w : walls_) e.boundary += w.work;
+  for (const auto& c : pairs_.contacts()) {
+    e.strain += double(pair_law_.stored_energy(c.state));
+    e.strain_rolling += double(pair_law_.rolling_energy(c.state));
+  }
+  for (const auto& c : wall_contacts_.contacts()) {
+    e.strain += double(wall_law_.stored_energy(c.state));
+    e.strain_rolling += double(wall_law_.rolling_energy(c.state));
+  }
+  const Particles<T>& p = particles_;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    e.kinetic += 0.5 * (double(p.mass[i]) * (double(p.vx[i]) * p.vx[i] + double(p.vy[i]) * p.vy[i]) +
+                        double(p.inertia[i]) * double(p.spin[i]) * p.spin[i]);
+  e.kinetic += kinetic_correction_;
+  e.initial = initial_;
+  e.gravity = gravity_work_;
+  e.local = local_work_;
+  if constexpr (L::enabled) {
+    e.slip = double(ledger_.slip);
+    e.rolling = double(ledger_.rolling);
+    e.viscous = double(ledger_.damping);
+    for (int k = 0; k < microcontact::failure_mode_count; ++k)
+      e.bond[std::size_t(k)] = double(ledger_.bond[std::size_t(k)]);
+  }
+  return e;
+}
+
+template <class P, class W, class L>
+void World<P, W, L>::reset_energy() {
+  ledger_ = L{};
+  gravity_work_ = local_work_ = 0;
+  for (RigidWall<T>& w : walls_) w.work = 0;
+  initial_ = 0;
+  const Energy e = energy();
+  initial_ = e.strain + e.kinetic;
+  tallies_started_ = true;
+}
+
+}  // namespace dem2d
