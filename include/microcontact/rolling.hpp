@@ -130,7 +130,9 @@ class NonlinearRolling : public PlasticRolling<T> {
     const T theta_max = std::max(s.theta_max, a);
     const T t0 = theta0(fn, bond_strength);
     T m;
-    if (theta_max <= t0) {
+    // t0 < 0 means F_n < -R_nb: the tension criterion breaks the bond in this step; take the
+    // elastic trial rather than the secant 0/0 of the envelope at theta_max = 0.
+    if (theta_max <= t0 || t0 < T(0)) {
       m = this->kr_ * theta;
     } else {
       m = std::copysign(envelope(theta_max, fn, bond_strength) * (a / theta_max), theta);
