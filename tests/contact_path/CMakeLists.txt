@@ -1,1 +1,11 @@
-# tests/contact_path
+# Runs the contact_path executable on the bundled paths and on bad input (docs/contact_path.md).
+if(NOT TARGET contact_path)
+  return()  # the tool is built with the examples (MICROCONTACT_BUILD_EXAMPLES)
+endif()
+add_executable(contact_path_tests test_contact_path.cpp)
+target_link_libraries(contact_path_tests PRIVATE Catch2::Catch2WithMain microcontact_strict)
+target_compile_definitions(contact_path_tests PRIVATE
+  CONTACT_PATH_EXE="$<TARGET_FILE:contact_path>"
+  CONTACT_PATH_PATHS="${PROJECT_SOURCE_DIR}/examples/contact_path/paths")
+add_dependencies(contact_path_tests contact_path)
+catch_discover_tests(contact_path_tests PROPERTIES FAIL_REGULAR_EXPRESSION "No tests ran")

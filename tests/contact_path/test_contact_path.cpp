@@ -1,0 +1,424 @@
+// contact_path end to end: the tool is run as a user runs it, and its output is checked against
+// the paper's closed forms (Table 3 defaults, B = 4e-4 m) and the energy identity.
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <initializer_list>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+using Catch::Matchers::Contains;
+using Catch::Matchers::WithinAbs;
+using Catch::Matchers::WithinRel;
+
+const std::string paths = CONTACT_PATH_PATHS;
+constexpr double kn = 6.2e8, ks = 6.2e8, mu = 0.3, rnb = 10410, rtb = 1e4, width = 4e-4;
+constexpr double kr = kn * width * width / 12;  // Eq. 4
+constexpr double compression = 1e-5;            // the overlap of the bundled paths that compress first
+constexpr double fn_compressed = kn * compression;
+const double sqrt3 = std::sqrt(3.0);
+// The tool prints 10 significant digits.
+constexpr double printed = 1e-9;
+
+struct Result {
+  int status = -1;
+  std::string out, err;
+};
+
+std::string slurp(const std::filesystem::path& p) {
+  std::ifstream f(p);
+  std::stringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+std::filesystem::path scratch() {
+  static int count = 0;
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("contact_path_tests_" + std::to_string(getpid()) + "_" + std::to_string(count++));
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+/// Runs `contact_path args`, with `input` on stdin unless it is null.
+Result run(const std::string& args, const std::string* input = nullptr) {
+  const auto dir = scratch();
+  std::string command = std::string("'") + CONTACT_PATH_EXE + "' " + args;
+  if (input) {
+    std::ofstream(dir / "in.csv") << *input;
+    command += " < '" + (dir / "in.csv").string() + "'";
+  }
+  command += " > '" + (dir / "out").string() + "' 2> '" + (dir / "err").string() + "'";
+  const int wait_status = std::system(command.c_str());
+  Result r;
+  r.status = WIFEXITED(wait_status) ? WEXITSTATUS(wait_status) : -1;
+  r.out = slurp(dir / "out");
+  r.err = slurp(dir / "err");
+  std::filesystem::remove_all(dir);
+  return r;
+}
+
+Result run_path(const std::string& name, const std::string& options = "") {
+  return run(options + " '" + paths + "/" + name + "'");
+}
+
+/// The tool's output CSV, by column name.
+struct Table {
+  std::map<std::string, std::vector<double>> numbers;
+  std::vector<std::string> failure;
+  std::string header;
+  std::size_t size() const { return failure.size(); }
+  const std::vector<double>& operator[](const std::string& name) const { return numbers.at(name); }
+};
+
+Table parse(const std::string& csv) {
+  std::istringstream in(csv);
+  Table t;
+  std::getline(in, t.header);
+  std::vector<std::string> names;
+  std::istringstream h(t.header);
+  for (std::string name; std::getline(h, name, ',');) names.push_back(name);
+  for (std::string line; std::getline(in, line);) {
+    std::istringstream fields(line);
+    std::string field;
+    for (const auto& name : names) {
+      REQUIRE(std::getline(fields, field, ','));
+      if (name == "failure") {
+        t.failure.push_back(field);
+      } else {
+        t.numbers[name].push_back(std::stod(field));
+      }
+    }
+  }
+  return t;
+}
+
+Table run_table(const std::string& name, const std::string& options = "") {
+  const Result r = run_path(name, options);
+  REQUIRE(r.status == 0);
+  REQUIRE(r.err.empty());
+  return parse(r.out);
+}
+
+/// Index of the first row whose bond is broken (size() if none).
+std::size_t first_broken(const Table& t) {
+  std::size_t i = 0;
+  while (i < t.size() && t["bonded"][i] == 1) ++i;
+  return i;
+}
+
+/// Bad input: exit status 2, nothing on stdout, one line on stderr holding every fragment.
+void expect_rejected(const Result& r, std::initializer_list<const char*> fragments) {
+  INFO("stderr: " << r.err);
+  CHECK(r.status == 2);
+  CHECK(r.out.empty());
+  CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+  CHECK_THAT(r.err, Catch::Matchers::StartsWith("contact_path: "));
+  for (const char* f : fragments) CHECK_THAT(r.err, Contains(f));
+}
+
+void expect_rejected_csv(const std::string& csv, std::initializer_list<const char*> fragments) {
+  expect_rejected(run("-", &csv), fragments);
+}
+
+}  // namespace
+
+TEST_CASE("contact_path: the output header is exactly the documented one", "[contact_path]") {
+  const Result r = run_path("demo.csv");
+  REQUIRE(r.status == 0);
+  CHECK(r.out.substr(0, r.out.find('\n')) ==
+        "un,us,theta,eps,fn,fs,m,rnb,bonded,failure,e_strain,e_slip,e_roll,e_bond,work");
+  CHECK(parse(r.out).size() == 80);  // one row per input row
+}
+
+TEST_CASE("Eq. 1: tension_to_break: F_n = K_n u_n until -F_n > R_nb and then no tension ever again", "[contact_path]") {
+  const auto [options, strength] = GENERATE(table<const char*, double>({{"", rnb}, {"--rnb 5000", 5000.0}}));
+  INFO("options: " << options);
+  const Table t = run_table("tension_to_break.csv", options);
+  const std::size_t b = first_broken(t);
+  REQUIRE(b > 0);
+  REQUIRE(b < t.size());
+  CHECK(-kn * t["un"][b - 1] <= strength);  // the break happens at the first row beyond R_nb
+  CHECK(-kn * t["un"][b] > strength);
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    CHECK(t["rnb"][i] == strength);
+    if (i < b) {
+      CHECK_THAT(t["fn"][i], WithinRel(kn * t["un"][i], printed));
+      CHECK(t.failure[i] == "none");
+      CHECK_THAT(t["work"][i], WithinRel(0.5 * kn * t["un"][i] * t["un"][i], printed));
+    } else {
+      CHECK(t["fn"][i] == 0);
+      CHECK(t["bonded"][i] == 0);
+      CHECK(t.failure[i] == "tension");
+      CHECK(t["e_strain"][i] == 0);
+    }
+  }
+  // The bond energy is the normal spring's stored energy at the break (trial state).
+  CHECK_THAT(t["e_bond"][b], WithinRel(0.5 * kn * t["un"][b] * t["un"][b], printed));
+}
+
+TEST_CASE("Eq. 1: --unbonded: the divider carries no tension from the first row", "[contact_path]") {
+  const Table t = run_table("tension_to_break.csv", "--unbonded");
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    CHECK(t["fn"][i] == 0);
+    CHECK(t["bonded"][i] == 0);
+    CHECK(t.failure[i] == "none");
+    CHECK(t["work"][i] == 0);
+  }
+}
+
+TEST_CASE("Eq. 2: shear_to_break: F_s = K_s u_s until |F_s| > R_tb and then the Coulomb limit mu F_n",
+          "[contact_path]") {
+  const auto [options, friction, strength] =
+      GENERATE(table<const char*, double, double>({{"", mu, rtb}, {"--mu 0.5 --rtb 8000", 0.5, 8000.0}}));
+  INFO("options: " << options);
+  const Table t = run_table("shear_to_break.csv", options);
+  const std::size_t b = first_broken(t);
+  REQUIRE(b < t.size());
+  CHECK(t.failure[b] == "shear");
+  CHECK(ks * t["us"][b - 1] <= strength);
+  CHECK(ks * t["us"][b] > strength);
+  const double limit = friction * fn_compressed;
+  for (std::size_t i = 10; i < t.size(); ++i) {  // rows 1-10 compress
+    CHECK_THAT(t["fn"][i], WithinRel(fn_compressed, printed));
+    CHECK_THAT(t["fs"][i], WithinRel(i < b ? ks * t["us"][i] : limit, printed));
+  }
+  const double us_break = t["us"][b];
+  CHECK_THAT(t["e_bond"][b], WithinRel(0.5 * ks * us_break * us_break - 0.5 * limit * limit / ks, printed));
+  // Once broken every further increment slides at the limit: E_slip = mu F_n (u_s - u_s,break), Eq. 15.
+  CHECK_THAT(t["e_slip"].back(), WithinRel(limit * (t["us"].back() - us_break), printed));
+}
+
+TEST_CASE("Eq. 11: rolling_to_break: M = K_r theta until M > (sqrt(3) R_nb + F_n) B / 6 and then F_n B / 6",
+          "[contact_path]") {
+  const Table t = run_table("rolling_to_break.csv");
+  const std::size_t b = first_broken(t);
+  REQUIRE(b < t.size());
+  CHECK(t.failure[b] == "rolling");
+  const double break_moment = (sqrt3 * rnb + fn_compressed) * width / 6;
+  CHECK(kr * t["theta"][b - 1] <= break_moment);
+  CHECK(kr * t["theta"][b] > break_moment);
+  const double limit = fn_compressed * width / 6;  // Eq. 8, M_0^r
+  std::size_t top = std::max_element(t["theta"].begin(), t["theta"].end()) - t["theta"].begin();
+  for (std::size_t i = 10; i < t.size(); ++i) {
+    const double theta = t["theta"][i];
+    double expected = i < b ? kr * theta : limit;                                      // loading
+    if (i > top) expected = std::max(-limit, limit - kr * (t["theta"][top] - theta));  // elastic, then plastic
+    CHECK_THAT(t["m"][i], WithinRel(expected, printed) || WithinAbs(expected, 1e-12));
+  }
+  const double trial = kr * t["theta"][b];
+  CHECK_THAT(t["e_bond"][b], WithinRel(0.5 * (trial * trial - limit * limit) / kr, printed));
+  CHECK(t["e_roll"].back() > 0);
+}
+
+TEST_CASE("Eq. 11: --width sets B: with B = 2e-4 m the bond survives 0.3 rad and unloads elastically",
+          "[contact_path]") {
+  const double b = 2e-4, kr_b = kn * b * b / 12;
+  REQUIRE(2 * (sqrt3 * rnb + fn_compressed) / (kn * b) > 0.3);  // theta_0' beyond the path
+  const Table t = run_table("rolling_to_break.csv", "--width 2e-4");
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    CHECK(t["bonded"][i] == 1);
+    CHECK_THAT(t["m"][i], WithinRel(kr_b * t["theta"][i], printed) || WithinAbs(0, 1e-12));
+  }
+  CHECK_THAT(t["work"].back(), WithinRel(0.5 * fn_compressed * compression, printed));  // all returned
+}
+
+TEST_CASE("Eq. 9: --rolling nonlinear follows Eq. 9 on loading and unloads along the secant", "[contact_path]") {
+  const Table t = run_table("rolling_to_break.csv", "--rolling nonlinear");
+  const double theta0 = 2 * (rnb + fn_compressed) / (kn * width);
+  const double m0 = width * (rnb + fn_compressed) / 6, m0r = width * fn_compressed / 6;
+  const auto eq9 = [&](double theta) {
+    return theta < theta0 ? kr * theta : (m0 - m0r) * (theta0 / theta) * (theta0 / theta) + m0r;
+  };
+  REQUIRE(0.3 < 10 * theta0);  // the bond breaks only when (theta0 / theta_max)^2 < 0.01
+  std::size_t top = std::max_element(t["theta"].begin(), t["theta"].end()) - t["theta"].begin();
+  const double theta_max = t["theta"][top];
+  for (std::size_t i = 10; i < t.size(); ++i) {
+    CHECK(t["bonded"][i] == 1);
+    const double theta = t["theta"][i];
+    const double expected = i <= top ? eq9(theta) : eq9(theta_max) * theta / theta_max;
+    CHECK_THAT(t["m"][i], WithinRel(expected, printed) || WithinAbs(expected, 1e-12));
+  }
+  // Softening is bond damage; secant unloading to zero returns all the rest.
+  CHECK(t["e_bond"].back() > 0);
+  CHECK(t["e_roll"].back() == 0);
+  CHECK_THAT(t["e_strain"].back(), WithinRel(0.5 * fn_compressed * compression, printed));
+}
+
+TEST_CASE("Eqs. 4 and 8: --rolling plastic: M = K_r theta up to F_n B / 6 and the bond stays", "[contact_path]") {
+  const Table t = run_table("rolling_to_break.csv", "--rolling plastic");
+  const double limit = fn_compressed * width / 6;
+  std::size_t top = std::max_element(t["theta"].begin(), t["theta"].end()) - t["theta"].begin();
+  for (std::size_t i = 10; i <= top; ++i) {
+    CHECK(t["bonded"][i] == 1);
+    CHECK_THAT(t["m"][i], WithinRel(std::min(kr * t["theta"][i], limit), printed));
+  }
+  // Plastic rotation theta_max - limit / K_r at the limit moment, Eq. 16.
+  CHECK_THAT(t["e_roll"][top], WithinRel(limit * (t["theta"][top] - limit / kr), printed));
+  CHECK(t["e_bond"].back() == 0);
+}
+
+TEST_CASE("contact_path: --rolling none gives no moment", "[contact_path]") {
+  const Table t = run_table("rolling_to_break.csv", "--rolling none");
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    CHECK(t["m"][i] == 0);
+    CHECK(t["bonded"][i] == 1);
+  }
+}
+
+TEST_CASE("Eq. 2 and Eq. 15: cyclic_shear: |F_s| <= mu F_n once broken and 4 mu F_n (A - mu F_n / K_s) per cycle",
+          "[contact_path]") {
+  const Table t = run_table("cyclic_shear.csv");
+  const double amplitude = 2.5e-5, limit = mu * fn_compressed;
+  const std::size_t b = first_broken(t);
+  REQUIRE(b < t.size());
+  CHECK(t.failure[b] == "shear");
+  std::vector<std::size_t> peaks;  // rows at u_s = +A after the break
+  for (std::size_t i = b; i < t.size(); ++i) {
+    CHECK(std::abs(t["fs"][i]) <= limit * (1 + printed));
+    if (std::abs(t["us"][i] - amplitude) < 1e-15) peaks.push_back(i);
+  }
+  REQUIRE(peaks.size() == 4);
+  for (std::size_t k = 1; k < peaks.size(); ++k)
+    CHECK_THAT(t["e_slip"][peaks[k]] - t["e_slip"][peaks[k - 1]],
+               WithinRel(4 * limit * (amplitude - limit / ks), 1e-8));
+}
+
+TEST_CASE("Eq. 12: eq12_strain_sweep: R_nb(eps) as printed and the bond breaks where R_nb < -F_n", "[contact_path]") {
+  const Table t = run_table("eq12_strain_sweep.csv", "--rnb eq12");
+  const double tension = kn * 5e-6;  // the path holds u_n = -5e-6 m
+  // MODEL_NOTES section 3, evaluated by hand (printed there to 5 significant digits).
+  const std::map<int, double> by_hand{{0, 10410},     {20, 10466.5},  {50, 10671.3},  {66, 798.7},   {80, 12221.5},
+                                      {100, 12869.3}, {120, 14133.5}, {130, 14829.0}, {150, 17134.6}};
+  for (const auto& [row, value] : by_hand) {
+    REQUIRE_THAT(t["eps"][row], WithinAbs(row / 1000.0, 1e-15));
+    CHECK_THAT(t["rnb"][row], WithinRel(value, 1e-4));
+  }
+  for (double r : t["rnb"]) CHECK((r >= 0 && r <= 2 * rnb));  // clamped to [0, 2 R_nb(0)]
+  const std::size_t b = first_broken(t);
+  REQUIRE(b < t.size());
+  CHECK(t.failure[b] == "tension");
+  CHECK(t["rnb"][b] < tension);
+  for (std::size_t i = 0; i < b; ++i) CHECK(t["rnb"][i] >= tension);
+  CHECK_THAT(t["eps"][b], WithinAbs(0.066, 1e-12));
+
+  SECTION("without --rnb eq12 the eps column is carried through and R_nb stays constant") {
+    const Table c = run_table("eq12_strain_sweep.csv");
+    CHECK(c["eps"] == t["eps"]);
+    for (std::size_t i = 0; i < c.size(); ++i) CHECK(c["rnb"][i] == rnb);
+    CHECK(first_broken(c) == c.size());
+  }
+}
+
+TEST_CASE("Energy: work = e_strain + e_slip + e_roll + e_bond on every bundled path up to the break steps",
+          "[contact_path]") {
+  const auto path = GENERATE(as<std::string>{}, "demo.csv", "tension_to_break.csv", "shear_to_break.csv",
+                             "rolling_to_break.csv", "cyclic_shear.csv", "eq12_strain_sweep.csv");
+  const auto options = GENERATE(as<std::string>{}, "", "--rolling none", "--rolling plastic", "--rolling nonlinear",
+                                "--rnb eq12", "--unbonded");
+  INFO(path << " " << options);
+  const Table t = run_table(path, options);
+  // The trapezoid rule is exact on elastic steps and on slip at a constant limit. A break step
+  // integrates the force after the break instead of the trial force that did the work, so it
+  // adds at most 1/2 sum |F_trial - F| |du| over the three springs (docs/contact_path.md).
+  double bound = 0, un = 0, us = 0, theta = 0, fs = 0, m = 0;
+  std::string failure = "none";
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    const double dun = t["un"][i] - un, dus = t["us"][i] - us, dtheta = t["theta"][i] - theta;
+    if (t.failure[i] != failure)
+      bound += 0.5 * (std::abs(kn * t["un"][i] - t["fn"][i]) * std::abs(dun) +
+                      std::abs(fs + ks * dus - t["fs"][i]) * std::abs(dus) +
+                      std::abs(m + kr * dtheta - t["m"][i]) * std::abs(dtheta));
+    un = t["un"][i], us = t["us"][i], theta = t["theta"][i], fs = t["fs"][i], m = t["m"][i];
+    failure = t.failure[i];
+    const double balance = t["e_strain"][i] + t["e_slip"][i] + t["e_roll"][i] + t["e_bond"][i];
+    INFO("row " << i + 2);
+    CHECK(std::abs(t["work"][i] - balance) <= bound + 1e-8 * std::abs(t["work"][i]) + 1e-15);
+  }
+}
+
+TEST_CASE("contact_path: '-' and no path read stdin with columns in any order and eps optional", "[contact_path]") {
+  const std::string expected = run_path("demo.csv").out;
+  const std::string demo = slurp(paths + "/demo.csv");
+  CHECK(run("-", &demo).out == expected);
+  CHECK(run("", &demo).out == expected);
+  // The same path with the columns reordered, an eps column of zeros, CRLF line ends and a blank line.
+  std::istringstream in(demo);
+  std::string line, permuted = "theta, eps ,us,un\r\n\n";
+  std::getline(in, line);
+  while (std::getline(in, line)) {
+    std::istringstream fields(line);
+    std::string un, us, theta;
+    std::getline(fields, un, ',');
+    std::getline(fields, us, ',');
+    std::getline(fields, theta, ',');
+    permuted += theta + ",0," + us + "," + un + "\r\n";
+  }
+  CHECK(run("-", &permuted).out == expected);
+}
+
+TEST_CASE("contact_path: bad options exit 2 with one message naming the option", "[contact_path][bad-input]") {
+  const std::string demo = "'" + paths + "/demo.csv'";
+  SECTION("the library's validation") {
+    expect_rejected(run("--kn -5 " + demo), {"--kn: invalid parameter 'kn' = -5: must be finite and > 0"});
+    expect_rejected(run("--ks 0 " + demo), {"--ks: invalid parameter 'ks' = 0"});
+    expect_rejected(run("--mu -1 " + demo), {"--mu: invalid parameter 'mu' = -1"});
+    expect_rejected(run("--rtb -1 " + demo), {"--rtb: invalid parameter 'shear_strength' = -1"});
+    expect_rejected(run("--rnb -3 " + demo), {"--rnb: invalid parameter 'bond_strength' = -3"});
+    expect_rejected(run("--width 0 " + demo), {"--width: invalid parameter 'width' = 0"});
+    expect_rejected(run("--width 0 --rolling none " + demo), {"--width: invalid parameter 'width' = 0"});
+    expect_rejected(run("--kn inf " + demo), {"--kn: invalid parameter 'kn' = inf"});
+    expect_rejected(run("--kn nan " + demo), {"--kn: invalid parameter 'kn' = nan"});
+  }
+  SECTION("unknown option, unknown choice, missing or non-numeric value") {
+    expect_rejected(run("--bogus " + demo), {"unknown option '--bogus'"});
+    expect_rejected(run("--rolling sideways " + demo), {"--rolling: 'sideways'"});
+    expect_rejected(run(demo + " --kn"), {"--kn: missing value"});
+    expect_rejected(run("--kn abc " + demo), {"--kn: 'abc' is not a number"});
+    expect_rejected(run("--width 1e-4m " + demo), {"--width: '1e-4m' is not a number"});
+    expect_rejected(run("--rnb eq13 " + demo), {"--rnb: 'eq13'"});
+  }
+  SECTION("input files") {
+    expect_rejected(run("'" + paths + "/no_such_path.csv'"), {"cannot open", "no_such_path.csv"});
+    expect_rejected(run(demo + " " + demo), {"more than one input path"});
+  }
+}
+
+TEST_CASE("contact_path: bad CSV exits 2 with one message naming the line and column", "[contact_path][bad-input]") {
+  SECTION("empty") {
+    expect_rejected_csv("", {"<stdin>: empty input"});
+    expect_rejected_csv("\n  \n", {"<stdin>: empty input"});
+    expect_rejected_csv("un,us,theta\n", {"no data rows"});
+  }
+  SECTION("header") {
+    expect_rejected_csv("un,us\n0,0\n", {"line 1", "missing column 'theta'"});
+    expect_rejected_csv("un,theta,eps\n0,0,0\n", {"line 1", "missing column 'us'"});
+    expect_rejected_csv("un,us,theta,esp\n0,0,0,0\n", {"line 1, column 4", "unknown column 'esp'"});
+    expect_rejected_csv("un,us,un,theta\n0,0,0,0\n", {"line 1, column 3", "'un' appears twice"});
+  }
+  SECTION("rows") {
+    expect_rejected_csv("un,us,theta\n0,0,0\n1e-6,0\n", {"line 3, column 3 (theta)", "missing value"});
+    expect_rejected_csv("un,us,theta\n0,0,0,0\n", {"line 2, column 4", "extra field"});
+    expect_rejected_csv("un,us,theta\n0,,0\n", {"line 2, column 2 (us)", "empty value"});
+    expect_rejected_csv("un,us,theta\n0,abc,0\n", {"line 2, column 2 (us)", "'abc' is not a number"});
+    expect_rejected_csv("un,us,theta\n0,0,0\n\n1,2,3x\n", {"line 4, column 3 (theta)", "'3x' is not a number"});
+    expect_rejected_csv("un,us,theta\ninf,0,0\n", {"line 2, column 1 (un)", "'inf' is not finite"});
+    expect_rejected_csv("un,us,theta\n0,0,nan\n", {"line 2, column 3 (theta)", "'nan' is not finite"});
+    expect_rejected_csv("un,us,theta,eps\n0,0,0,1e999\n", {"line 2, column 4 (eps)", "not finite"});
+  }
+  SECTION("no partial result: a bad last row after many good ones prints nothing") {
+    std::string csv = "un,us,theta\n";
+    for (int i = 0; i < 200; ++i) csv += "1e-6,0,0\n";
+    csv += "1e-6,0,oops\n";
+    expect_rejected_csv(csv, {"line 202, column 3 (theta)"});
+  }
+}
