@@ -1,0 +1,70 @@
+// Two-disk head-on impacts against the closed forms of the linear spring-dashpot (issue 4, section 1):
+// e = exp(-pi zeta / sqrt(1 - zeta^2)), t_c = pi / (omega sqrt(1 - zeta^2)), omega = sqrt(K_n / m*).
+#include <algorithm>
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "pair_scenes.hpp"
+
+using stability::Impact;
+
+namespace {
+
+struct Errors {
+  double restitution = 0.0;
+  double contact_time = 0.0;
+};
+
+/// Largest relative errors over eight phases of the first contact within a step.
+Errors impact_errors(const Impact<double>& impact, double fraction) {
+  Errors worst;
+  for (int k = 0; k < 8; ++k) {
+    const auto r = impact.run(fraction * impact.helper_step(), (k + 0.5) / 8.0);
+    worst.restitution = std::max(worst.restitution, std::abs(r.restitution / impact.restitution() - 1.0));
+    worst.contact_time = std::max(worst.contact_time, std::abs(r.contact_time / impact.contact_time() - 1.0));
+  }
+  return worst;
+}
+
+double omega_dt(const Impact<double>& impact, double fraction) {
+  return fraction * impact.helper_step() * std::sqrt(impact.kn / impact.effective_mass());
+}
+
+}  // namespace
+
+TEST_CASE("Impact, undamped: e = 1 and t_c = pi sqrt(m*/K_n) to second order in omega dt", "[impact]") {
+  const Impact<double> impact;
+  for (double fraction : {0.02, 0.1, 0.2}) {
+    INFO("dt / critical_time_step = " << fraction);
+    const double h2 = std::pow(omega_dt(impact, fraction), 2);
+    const Errors e = impact_errors(impact, fraction);
+    // Verlet's energy error over one contact is O((omega dt)^2); measured about (omega dt)^2 / 10.
+    CHECK(e.restitution <= h2 / 4.0);
+    CHECK(e.contact_time <= h2 / 4.0);
+  }
+  // Order of convergence between dt and dt / 2.
+  const double order = std::log2(impact_errors(impact, 0.1).restitution / impact_errors(impact, 0.05).restitution);
+  CHECK(order > 1.5);
+  CHECK(order < 2.5);
+}
+
+TEST_CASE("Impact, damped without the no-tension clamp: e = exp(-pi zeta / sqrt(1 - zeta^2)), first order in dt",
+          "[impact]") {
+  for (double zeta : {0.1, 0.3}) {
+    Impact<double> impact;
+    impact.zeta = zeta;
+    INFO("zeta = " << zeta);
+    // The dashpot sees the mid-step velocity, half a step behind the spring: a force error of
+    // relative size zeta omega dt, so the damped impact is first order in dt; the factor 2
+    // covers the phase of the first contact within a step.
+    for (double fraction : {0.02, 0.1}) {
+      const double bound = 2.0 * zeta * omega_dt(impact, fraction);
+      const Errors e = impact_errors(impact, fraction);
+      CHECK(e.restitution <= bound);
+      CHECK(e.contact_time <= bound);
+    }
+    const double order = std::log2(impact_errors(impact, 0.1).restitution / impact_errors(impact, 0.05).restitution);
+    CHECK(order > 0.7);
+    CHECK(order < 1.5);
+  }
+}
