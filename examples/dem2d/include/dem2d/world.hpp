@@ -187,9 +187,15 @@ class World {
     d.mass = particles_.mass[i];
     return d;
   }
+  /// True when the dashpots' work must be corrected to the full-step velocity (docs/integrator.md).
+  static constexpr bool tally_dashpots =
+      Ledger::enabled && (PairLaw::DampingPart::present || WallLaw::DampingPart::present);
+  struct Loads {
+    microcontact::PairLoad<T> total, dashpot;
+  };
+  /// Updates one contact, records a break, and applies its loads to disk i (the caller does body j).
   template <class Law>
-  microcontact::Response<T> update(const Law& law, typename Law::State& s, const microcontact::ContactGeometry<T>& g,
-                                   const Vector2<T>& base, T arm);
+  Loads apply(const Law& law, typename Law::State& s, const microcontact::ContactGeometry<T>& g, std::size_t i);
   void rebuild();
   void pair_forces();
   void wall_forces();
@@ -216,7 +222,8 @@ class World {
   std::uint64_t rebuilds_ = 0;
 
   Ledger ledger_{};
-  double gravity_work_ = 0, local_work_ = 0, initial_ = 0, kinetic_correction_ = 0;
+  double gravity_work_ = 0, local_work_ = 0, dashpot_work_ = 0, initial_ = 0, kinetic_correction_ = 0;
+  std::vector<T> dashpot_fx_, dashpot_fy_, dashpot_torque_;  ///< per disk: the dashpots' share of the loads
   bool tallies_started_ = false;
   std::array<std::uint64_t, microcontact::failure_mode_count> failures_{};
   std::vector<Microcrack<T>> cracks_;
@@ -252,16 +259,31 @@ void World<P, W, L>::rebuild() {
 
 template <class P, class W, class L>
 template <class Law>
-microcontact::Response<typename P::Scalar> World<P, W, L>::update(const Law& law, typename Law::State& s,
-                                                                  const microcontact::ContactGeometry<T>& g,
-                                                                  const Vector2<T>& base, T arm) {
+typename World<P, W, L>::Loads World<P, W, L>::apply(const Law& law, typename Law::State& s,
+                                                     const microcontact::ContactGeometry<T>& g, std::size_t i) {
+  Particles<T>& p = particles_;
   const microcontact::Response<T> r = law.update(s, g.increment, context_, ledger_);
   if (r.broke != microcontact::Failure::none) {
     ++failures_[int(r.broke)];
-    const Vector2<T> at = base + g.normal * (arm - T(0.5) * g.increment.overlap);
+    const Vector2<T> at = Vector2<T>(p.x[i], p.y[i]) + g.normal * (g.arm_i - T(0.5) * g.increment.overlap);
     cracks_.push_back({at.x(), at.y(), r.broke, steps_});
   }
-  return r;
+  Loads loads;
+  loads.total = microcontact::pair_load(g, r);
+  p.fx[i] += loads.total.force_i.x();
+  p.fy[i] += loads.total.force_i.y();
+  p.torque[i] += loads.total.torque_i;
+  if constexpr (tally_dashpots) {
+    if constexpr (Law::DampingPart::present) {
+      const microcontact::Response<T> dashpot{r.fn - Law::normal_force(s), r.fs - Law::shear_force(s), T(0),
+                                              microcontact::Failure::none};
+      loads.dashpot = microcontact::pair_load(g, dashpot);
+      dashpot_fx_[i] += loads.dashpot.force_i.x();
+      dashpot_fy_[i] += loads.dashpot.force_i.y();
+      dashpot_torque_[i] += loads.dashpot.torque_i;
+    }
+  }
+  return loads;
 }
 
 template <class P, class W, class L>
@@ -272,15 +294,15 @@ void World<P, W, L>::pair_forces() {
     const std::size_t i = c.i, j = c.j;
     const T dx = p.x[j] - p.x[i], dy = p.y[j] - p.y[i], reach = p.radius[i] + p.radius[j];
     if (dx * dx + dy * dy >= reach * reach && idle<P>(c.state)) continue;
-    const microcontact::ContactGeometry<T> g = microcontact::disk_disk(disk(i), disk(j), dt);
-    const auto r = update(pair_law_, c.state, g, Vector2<T>(p.x[i], p.y[i]), p.radius[i]);
-    const microcontact::PairLoad<T> load = microcontact::pair_load(g, r);
-    p.fx[i] += load.force_i.x();
-    p.fy[i] += load.force_i.y();
-    p.fx[j] -= load.force_i.x();
-    p.fy[j] -= load.force_i.y();
-    p.torque[i] += load.torque_i;
-    p.torque[j] += load.torque_j;
+    const Loads loads = apply(pair_law_, c.state, microcontact::disk_disk(disk(i), disk(j), dt), i);
+    p.fx[j] -= loads.total.force_i.x();
+    p.fy[j] -= loads.total.force_i.y();
+    p.torque[j] += loads.total.torque_j;
+    if constexpr (tally_dashpots && P::DampingPart::present) {
+      dashpot_fx_[j] -= loads.dashpot.force_i.x();
+      dashpot_fy_[j] -= loads.dashpot.force_i.y();
+      dashpot_torque_[j] += loads.dashpot.torque_j;
+    }
   }
 }
 
@@ -293,14 +315,10 @@ void World<P, W, L>::wall_forces() {
     RigidWall<T>& wall = walls_[w];
     const T gap = (Vector2<T>(p.x[i], p.y[i]) - wall.point).dot(wall.normal);
     if (gap >= p.radius[i] && idle<W>(c.state)) continue;
-    const microcontact::ContactGeometry<T> g = microcontact::disk_wall(disk(i), wall.kinematic(moved_velocity_[w]), dt);
-    const auto r = update(wall_law_, c.state, g, Vector2<T>(p.x[i], p.y[i]), p.radius[i]);
-    const microcontact::PairLoad<T> load = microcontact::pair_load(g, r);
-    p.fx[i] += load.force_i.x();
-    p.fy[i] += load.force_i.y();
-    p.torque[i] += load.torque_i;
-    wall.force -= load.force_i;
-    if (r.fn > T(0)) ++wall.contacts;
+    const Loads loads =
+        apply(wall_law_, c.state, microcontact::disk_wall(disk(i), wall.kinematic(moved_velocity_[w]), dt), i);
+    wall.force -= loads.total.force_i;
+    if (loads.total.force_i.dot(wall.normal) > T(0)) ++wall.contacts;
   }
 }
 
@@ -331,7 +349,7 @@ void World<P, W, L>::move_particles(T dt) {
   const T gx = settings_.gravity.x(), gy = settings_.gravity.y();
   // Cundall's local damping: F -= alpha |F| sign(v) per component, with v the known half-step velocity.
   const auto damped = [alpha](T f, T v) { return f - alpha * std::abs(f) * T((v > T(0)) - (v < T(0))); };
-  double local = 0, gravity = 0, correction = 0;
+  double local = 0, gravity = 0, correction = 0, dashpot = 0;
   for (std::size_t i = 0; i < p.size(); ++i) {
     const T m = p.mass[i];
     const T cx = p.fx[i], cy = p.fy[i], ct = p.torque[i];  // contact force and torque
@@ -348,7 +366,14 @@ void World<P, W, L>::move_particles(T dt) {
                       (ct - damped(ct, p.spin[i])) * aw) *
                double(dt);
       gravity += double(m * (gx * ax + gy * ay)) * double(dt);
+      // Leapfrog-consistent kinetic energy: 1/2 m v(t + dt/2)^2 - dt/2 F_spring(t) . v(t + dt/2).
       correction -= 0.5 * double(dt) * double(cx * vx + cy * vy + ct * w);
+      if constexpr (tally_dashpots) {
+        // The laws tally the dashpots at v(t - dt/2); the disks feel them at the full-step velocity.
+        const T ex = dashpot_fx_[i], ey = dashpot_fy_[i], et = dashpot_torque_[i];
+        correction += 0.5 * double(dt) * double(ex * vx + ey * vy + et * w);
+        dashpot -= 0.5 * double(dt) * double(ex * (vx - p.vx[i]) + ey * (vy - p.vy[i]) + et * (w - p.spin[i]));
+      }
     }
     p.vx[i] = vx;
     p.vy[i] = vy;
@@ -358,6 +383,7 @@ void World<P, W, L>::move_particles(T dt) {
   }
   if constexpr (L::enabled) {
     local_work_ += local;
+    dashpot_work_ += dashpot;
     gravity_work_ += gravity;
     kinetic_correction_ = correction;
   }
@@ -384,6 +410,11 @@ void World<P, W, L>::step() {
   std::fill(particles_.fx.begin(), particles_.fx.end(), T(0));
   std::fill(particles_.fy.begin(), particles_.fy.end(), T(0));
   std::fill(particles_.torque.begin(), particles_.torque.end(), T(0));
+  if constexpr (tally_dashpots) {
+    dashpot_fx_.assign(particles_.size(), T(0));
+    dashpot_fy_.assign(particles_.size(), T(0));
+    dashpot_torque_.assign(particles_.size(), T(0));
+  }
   for (RigidWall<T>& w : walls_) {
     w.force.setZero();
     w.contacts = 0;
@@ -443,7 +474,7 @@ Energy World<P, W, L>::energy() const {
   if constexpr (L::enabled) {
     e.slip = double(ledger_.slip);
     e.rolling = double(ledger_.rolling);
-    e.viscous = double(ledger_.damping);
+    e.viscous = double(ledger_.damping) + dashpot_work_;
     for (int k = 0; k < microcontact::failure_mode_count; ++k)
       e.bond[std::size_t(k)] = double(ledger_.bond[std::size_t(k)]);
   }
@@ -453,7 +484,7 @@ Energy World<P, W, L>::energy() const {
 template <class P, class W, class L>
 void World<P, W, L>::reset_energy() {
   ledger_ = L{};
-  gravity_work_ = local_work_ = 0;
+  gravity_work_ = local_work_ = dashpot_work_ = 0;
   for (RigidWall<T>& w : walls_) w.work = 0;
   initial_ = 0;
   const Energy e = energy();
