@@ -1,9 +1,12 @@
 // Per-contact update cost of each composition of parts, on a batch of 1e5 contacts in the
 // steady state of a quasi-static DEM step (docs/performance.md, "Per-contact update cost").
-// Names: BM_contact/<composition>/<scalar> and BM_handwritten/minimal/<scalar>, scalar double or float.
+// Names: BM_contact/<composition>/<scalar>/<contacts> and BM_handwritten/minimal/<scalar>/<contacts>,
+// scalar double or float, contacts 100000 (the targets) or 10000.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <string>
 #include <vector>
@@ -30,17 +33,25 @@ const ContactBatch<T>& shared_batch() {
   return batch;
 }
 
-/// The timed kernel: one step of every contact of the batch. Not inlined, so that its code can be
-/// read alone (objdump -d --no-show-raw-insn microcontact_bench | c++filt, look for `sweep`). The ledger
-/// is a local copy, as a host would keep one per thread and sweep.
+/// The timed kernel: one step of the first `n` contacts of the batch. Not inlined, so that its code
+/// can be read alone (objdump -d -C microcontact_bench, look for `sweep<`). The ledger is a local
+/// copy, as a host would keep one per thread and sweep. The response is stored field by field: g++ 12
+/// copies a whole Response<float> (13 bytes of 16) through the stack with overlapping 8-byte moves,
+/// a store-forwarding stall that costs more than the float law itself.
 template <class Law, class Ledger>
 [[gnu::noinline]] void sweep(const Law& law, const StepIncrements<typename Law::Scalar>& steps,
-                             const StepContext<typename Law::Scalar>& context, std::vector<typename Law::State>& states,
-                             std::vector<Response<typename Law::Scalar>>& out, Ledger& ledger) {
+                             const StepContext<typename Law::Scalar>& context, std::size_t n,
+                             std::vector<typename Law::State>& states, std::vector<Response<typename Law::Scalar>>& out,
+                             Ledger& ledger) {
   constexpr bool dashpots = Law::DampingPart::present;
   Ledger local = ledger;
-  const std::size_t n = states.size();
-  for (std::size_t i = 0; i < n; ++i) out[i] = law.update(states[i], steps.template at<dashpots>(i), context, local);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Response<typename Law::Scalar> r = law.update(states[i], steps.template at<dashpots>(i), context, local);
+    out[i].fn = r.fn;
+    out[i].fs = r.fs;
+    out[i].m = r.m;
+    out[i].broke = r.broke;
+  }
   ledger = local;
 }
 
@@ -49,7 +60,7 @@ void BM_law(benchmark::State& bm) {
   using T = typename Law::Scalar;
   const ContactBatch<T>& batch = shared_batch<T>();
   const Law law(table3<T>());
-  const std::size_t n = batch.size();
+  const std::size_t n = std::min(std::size_t(bm.range(0)), batch.size());  // the first n contacts
   std::vector<typename Law::State> states(n);
   for (std::size_t i = 0; i < n; ++i) {
     if (batch.regime[i] == Regime::bonded) law.install_bond(states[i]);
@@ -59,7 +70,7 @@ void BM_law(benchmark::State& bm) {
   Ledger ledger{};
   int phase = 0;
   for (auto _ : bm) {
-    sweep(law, batch.steps[phase], batch.context, states, out, ledger);
+    sweep(law, batch.steps[phase], batch.context, n, states, out, ledger);
     benchmark::DoNotOptimize(out.data());
     benchmark::ClobberMemory();
     phase ^= 1;
@@ -84,9 +95,11 @@ void BM_law(benchmark::State& bm) {
   bm.counters["sliding"] = double(sliding) / double(n);
 }
 
+/// Registers BM_.../<composition>/<scalar>/<contacts>: the 1e5 contacts of the targets (several MB,
+/// beyond L2: the update streams its data from L3), and 1e4 (within L2: the cost of the law itself).
 template <class Law, class Ledger>
 void add(const std::string& name, const char* scalar) {
-  benchmark::RegisterBenchmark((name + "/" + scalar).c_str(), &BM_law<Law, Ledger>);
+  benchmark::RegisterBenchmark((name + "/" + scalar).c_str(), &BM_law<Law, Ledger>)->Arg(100000)->Arg(10000);
 }
 
 /// The compositions: the five that issue 2 names, and the steps between them for the cost table.
