@@ -126,10 +126,12 @@ class ContactLaw {
     } else if constexpr (RollingPart::bonded) {
       if (rolling_.breaks(s, m, fn, strength)) broke = Failure::rolling;
     }
+    // Tally only what can be non-zero: an intact bonded spring does not slip, and Eq. 11 does not
+    // soften. Adding a known zero is not free: the sum stays a serial chain through every contact.
     if constexpr (Ledger::enabled) {
-      ledger.slip += slip;
+      if constexpr (!TangentialPart::bonded) ledger.slip += slip;
       if constexpr (RollingPart::bonded) {
-        ledger.bond[int(Failure::rolling)] += roll;  // Eq. 9 softening is bond damage
+        if (roll > T(0)) ledger.bond[int(Failure::rolling)] += roll;  // Eq. 9 softening is bond damage
       } else {
         ledger.rolling += roll;
       }
