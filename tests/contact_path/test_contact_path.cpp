@@ -422,3 +422,16 @@ TEST_CASE("contact_path: bad CSV exits 2 with one message naming the line and co
     expect_rejected_csv(csv, {"line 202, column 3 (theta)"});
   }
 }
+
+TEST_CASE("contact_path: --help prints the usage and exits 0 and an unwritable stdout exits 1", "[contact_path]") {
+  const Result help = run("--help");
+  CHECK(help.status == 0);
+  CHECK_THAT(help.out, Catch::Matchers::StartsWith("usage: contact_path"));
+  if (std::filesystem::exists("/dev/full")) {
+    const std::string command =
+        std::string("'") + CONTACT_PATH_EXE + "' '" + paths + "/demo.csv' > /dev/full 2> /dev/null";
+    const int wait_status = std::system(command.c_str());
+    CHECK(WIFEXITED(wait_status));
+    CHECK(WEXITSTATUS(wait_status) == 1);
+  }
+}
