@@ -85,7 +85,9 @@ inline Packing generate(const Scene& s) {
       const double x = (column + 0.5 + 0.5 * (row % 2)) * a + s.jitter * s.radius * random.symmetric();
       const double y = (row + 0.5) * row_height + s.jitter * s.radius * random.symmetric();
       d.position = Vector2d(detail::wrap(x, p.lx), detail::wrap(y, p.ly));
-      d.velocity = Vector2d(s.speed * random.symmetric(), s.speed * random.symmetric());
+      const double vx = s.speed * random.symmetric();  // one draw per statement: a fixed order
+      const double vy = s.speed * random.symmetric();
+      d.velocity = Vector2d(vx, vy);
       d.spin = s.spin * random.symmetric();
       d.mass = 4.0 / 3.0 * M_PI * d.radius * d.radius * d.radius * s.density;  // LAMMPS: a sphere
       p.type.push_back(type);
