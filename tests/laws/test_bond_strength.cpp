@@ -1,0 +1,133 @@
+// Eq. 12, the strain-dependent normal bond strength: the printed fit, its sign changes and poles,
+// the pole policy (clamp into [floor, ceiling], |eps| held at 0.15), user coefficients, callables.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <initializer_list>
+#include <utility>
+
+#include "law_test_support.hpp"
+
+using namespace microcontact;
+using Catch::Matchers::WithinAbs;
+
+namespace {
+const Eq12Strength<double> eq12;
+
+/// The pole of Eq. 12 inside (lo, hi), where raw() changes sign through infinity: bisection
+/// down to adjacent doubles.
+std::pair<double, double> pole(double lo, double hi) {
+  const bool lo_sign = eq12.raw(lo) > 0;
+  while (std::nextafter(lo, hi) < hi) {
+    const double mid = 0.5 * (lo + hi);
+    if (mid <= lo || mid >= hi) break;
+    ((eq12.raw(mid) > 0) == lo_sign ? lo : hi) = mid;
+  }
+  return {lo, hi};
+}
+
+bool within_clamp(double r) { return std::isfinite(r) && r >= 0.0 && r <= 2 * 10410.0; }
+}  // namespace
+
+TEST_CASE("Eq. 12: raw() reproduces the hand-evaluated table of MODEL_NOTES section 3 to the printed digits",
+          "[eq12][bond_strength]") {
+  // strain, R_nb (N) as printed, half a unit of the last printed digit
+  const struct {
+    double strain, value, half_digit;
+  } table[] = {{0.0, 10410, 0.5},     {0.02, 10466.5, 0.05}, {0.05, 10671.3, 0.05}, {0.064, 9193, 0.5},
+               {0.066, 798.7, 0.05},  {0.068, 14995, 0.5},   {0.08, 12221.5, 0.05}, {0.10, 12869.3, 0.05},
+               {0.12, 14133.5, 0.05}, {0.13, 14829.0, 0.05}, {0.15, 17134.6, 0.05}};
+  for (const auto& row : table) {
+    CAPTURE(row.strain);
+    CHECK_THAT(eq12.raw(row.strain), WithinAbs(row.value, row.half_digit));
+    CHECK(eq12(row.strain) == eq12.raw(row.strain));  // inside [floor, ceiling]: no clamping
+    CHECK(eq12(-row.strain) == eq12(row.strain));     // even in eps
+  }
+}
+
+TEST_CASE("Eq. 12: raw() is negative on (0.06604, 0.06650) and (0.12413, 0.12415), positive just outside",
+          "[eq12][bond_strength][poles]") {
+  for (double e : {0.06605, 0.0662, 0.0664, 0.06649, 0.12413, 0.12414, 0.124145}) {
+    CAPTURE(e);
+    CHECK(eq12.raw(e) < 0);
+    CHECK(eq12(e) == 0.0);  // clamped to the floor
+  }
+  for (double e : {0.06603, 0.06651, 0.12412, 0.12415}) {
+    CAPTURE(e);
+    CHECK(eq12.raw(e) > 0);
+  }
+}
+
+TEST_CASE("Eq. 12: huge next to the poles near 0.06650 and 0.12413; the law gets a finite value in [floor, ceiling]",
+          "[eq12][bond_strength][poles]") {
+  for (const auto& bracket : {pole(0.06649, 0.06651), pole(0.12412, 0.124135)}) {
+    const double p = bracket.first;
+    CAPTURE(p);
+    CHECK(std::abs(eq12.raw(bracket.first)) > 1e12);
+    CHECK(std::abs(eq12.raw(bracket.second)) > 1e12);
+    CHECK((eq12.raw(bracket.first) > 0) != (eq12.raw(bracket.second) > 0));
+    for (double offset : {0.0, 1e-15, 1e-12, 1e-9, 1e-6, 1e-4}) {
+      for (double e : {p - offset, p + offset, bracket.second + offset}) {
+        CAPTURE(e);
+        CHECK(within_clamp(eq12(e)));
+        CHECK(within_clamp(Eq12Strength<float>()(float(e))));
+      }
+    }
+  }
+  CHECK(eq12(pole(0.06649, 0.06651).second) == 2 * 10410.0);  // +huge -> the ceiling
+  CHECK(eq12(pole(0.06649, 0.06651).first) == 0.0);           // -huge -> the floor
+}
+
+TEST_CASE("Eq. 12: a fit for 0 <= eps <= 0.15 only, |eps| beyond is held at 0.15", "[eq12][bond_strength]") {
+  for (double e : {0.1500001, 0.2, 0.25, 0.3, 1.0, -0.4, 1e300}) CHECK(eq12(e) == eq12.raw(0.15));
+  CHECK(eq12.raw(0.25) < 0);  // the third pole lies between 0.2 and 0.3: what the hold avoids
+  CHECK(eq12(std::nan("")) == 0.0);
+}
+
+TEST_CASE("Eq. 12: dense sweep of [0, 0.15], every value handed to a law is finite and in [floor, ceiling]",
+          "[eq12][bond_strength][poles]") {
+  for (int k = 0; k <= 150000; ++k) CHECK(within_clamp(eq12(0.15 * k / 150000)));
+}
+
+TEST_CASE("Eq. 12: user coefficients, floor and ceiling", "[eq12][bond_strength]") {
+  Eq12Strength<double>::Coefficients c;
+  c.numerator = {2.0, 1.0, 0.0};  // R = (2 + eps^2) / 4
+  c.denominator = {4.0, 0.0, 0.0, 0.0};
+  const Eq12Strength<double> user(c);
+  CHECK(user.raw(0.1) == (2 + 0.1 * 0.1) / 4);
+  CHECK(user.ceiling() == 1.0);  // default ceiling: 2 R(0) = 2 a0 / b0
+  CHECK(user.floor() == 0.0);
+  const Eq12Strength<double> narrow(c, 0.5025, 0.505);
+  CHECK(narrow(0.0) == 0.5025);  // 0.5 clamped up to the floor
+  CHECK(narrow(0.1) == 0.5025);
+  CHECK(narrow(0.15) == 0.505);  // 0.505625 clamped down to the ceiling
+  const Eq12Strength<double> limited(c, 0.0, -1.0, 0.05);
+  CHECK(limited(0.1) == limited.raw(0.05));
+}
+
+TEST_CASE("Bond strength: ConstantStrength and CallableStrength with the same clamping", "[bond_strength]") {
+  CHECK(ConstantStrength<double>(1e4)(0.3) == 1e4);
+  CHECK(ConstantStrength<double>(0)() == 0.0);
+  const auto s = make_strength([](double x) { return 100 * x; }, 1.0, 50.0);
+  CHECK(s(0.2) == 20.0);
+  CHECK(s(-1.0) == 1.0);
+  CHECK(s(1.0) == 50.0);
+  const auto wild = make_strength([](double x) { return x; }, 0.0, 10.0);
+  CHECK(wild(std::nan("")) == 0.0);
+  CHECK(wild(INFINITY) == 10.0);
+  CHECK(wild(-INFINITY) == 0.0);
+}
+
+TEST_CASE("Eq. 12 drives a bonded contact: R_nb evaluated once a step, a tension break where it drops below -F_n",
+          "[eq12][eq1][bond_strength]") {
+  law_test::DrivenContact<BondedContactd> c;
+  const double tension = -5000 / 6.2e8;  // F_n = -5 kN: below R_nb(eps) until eps nears the first pole
+  double strain = 0;
+  for (int k = 0; k <= 700 && c.law.bonded(c.state); ++k) {
+    strain = k * 1e-4;
+    c.step.bond_strength = eq12(strain);
+    c.move_to({tension, 0, 0});
+  }
+  CHECK(c.law.failure(c.state) == Failure::tension);
+  CHECK(eq12(strain) < 5000);
+  CHECK(eq12(strain - 1e-4) >= 5000);
+}

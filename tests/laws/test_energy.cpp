@@ -1,0 +1,125 @@
+// The energy identity: work on the contact = stored energy + ledger.total(), on random paths of
+// every composition; and the null ledger changes nothing (docs/laws/energy.md).
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <limits>
+#include <random>
+#include <type_traits>
+
+#include "law_test_support.hpp"
+
+using namespace microcontact;
+using law_test::DrivenContact;
+
+namespace {
+constexpr double kn = 6.2e8, ks = 6.2e8, mu = 0.3, width = 4e-4;
+constexpr double kr = kn * width * width / 12;
+constexpr int paths = 300;
+
+Parameters<double> damped() {
+  Parameters<double> p;
+  p.damping_normal = 0.2;
+  p.damping_shear = 0.2;
+  return p;
+}
+
+/// Rounding: a few operations per step and component, each within one epsilon of its magnitude.
+template <class C>
+double rounding(const C& c, int steps) {
+  const double eps = std::numeric_limits<double>::epsilon();
+  return 16 * steps * eps * (c.gross_work + c.law.stored_energy(c.state) + c.ledger.total());
+}
+}  // namespace
+
+TEMPLATE_LIST_TEST_CASE("Energy identity: exact to rounding on random paths with constant F_n and no break",
+                        "[energy][random]", law_test::AllCompositions<double>) {
+  Parameters<double> p = damped();
+  p.shear_strength = 1e9;
+  p.residual = 1e-6;
+  std::mt19937_64 rng(1);
+  for (int n = 0; n < paths; ++n) {
+    DrivenContact<TestType> c(p);
+    c.step.bond_strength = 2e4;  // Eq. 9 softens on these paths, Eq. 11 does not break
+    const auto path = law_test::random_path<double>(rng, 3, 100, 1e-5);
+    for (const auto& point : path) c.move_to(point);
+    REQUIRE(c.law.failure(c.state) == Failure::none);
+    CHECK(std::abs(c.work - c.law.stored_energy(c.state) - c.ledger.total()) <= rounding(c, int(path.size())));
+  }
+}
+
+TEMPLATE_LIST_TEST_CASE("Energy identity: within the step-size bound on random paths with breaks", "[energy][random]",
+                        law_test::AllCompositions<double>) {
+  using Law = TestType;
+  constexpr bool shear = Law::TangentialPart::present, rolls = Law::RollingPart::present;
+  constexpr bool nonlinear = std::is_same_v<typename Law::RollingPart, NonlinearRolling<double>>;
+  Parameters<double> p = damped();
+  p.residual = 0.25;  // Eq. 9 breaks at theta_max = 2 theta_0, inside these paths
+  std::mt19937_64 rng(2);
+  int breaks = 0;
+  for (int n = 0; n < paths; ++n) {
+    DrivenContact<Law> c(p);
+    const auto path = law_test::random_path<double>(rng, 5, 60);
+    // The discretisation of each step (docs/laws/energy.md): the divider's kink (K_n du_n^2), the
+    // slider's and roller's limits changing with F_n in a reversing step, Eq. 9's secant changing
+    // with F_n or crossing zero, and at a break the trial forces against the forces after it.
+    double bound = 0;
+    for (const auto& point : path) {
+      const double dn = std::abs(point.overlap - c.at.overlap), ds = std::abs(point.shear - c.at.shear);
+      const double dr = std::abs(point.rotation - c.at.rotation);
+      const double fs0 = std::abs(c.law.shear_force(c.state)), m0 = std::abs(c.law.moment(c.state));
+      c.move_to(point);
+      bound += 0.5 * kn * dn * dn;
+      if (shear) bound += 0.5 * mu * kn * dn * ds;
+      if (rolls) bound += 0.5 * width / 6 * kn * dn * dr;
+      if (nonlinear) bound += 0.5 * kr * dr * dr + 1.5 * width / 6 * kn * dn * std::abs(point.rotation);
+      if (c.last.broke != Failure::none) {
+        ++breaks;
+        bound += 0.5 * (kn * std::abs(point.overlap) + std::abs(c.law.normal_force(c.state))) * dn;
+        bound += 0.5 * (fs0 + ks * ds + std::abs(c.law.shear_force(c.state))) * ds;
+        bound += 0.5 * (m0 + kr * dr + kr * std::abs(point.rotation) + std::abs(c.law.moment(c.state))) * dr;
+      }
+    }
+    CHECK(std::abs(c.work - c.law.stored_energy(c.state) - c.ledger.total()) <= bound + rounding(c, int(path.size())));
+  }
+  if (Law::has_bond) CHECK(breaks > paths / 2);
+}
+
+TEMPLATE_LIST_TEST_CASE("Energy ledger: the null ledger gives bit-identical forces and state",
+                        "[energy][ledger][random]", law_test::AllCompositions<double>) {
+  std::mt19937_64 rng(3);
+  for (int n = 0; n < 50; ++n) {
+    DrivenContact<TestType> with(damped());
+    DrivenContact<TestType, NullLedger> without(damped());
+    for (const auto& point : law_test::random_path<double>(rng, 5, 60)) {
+      const Response<double> a = with.move_to(point), b = without.move_to(point);
+      CHECK(a.fn == b.fn);
+      CHECK(a.fs == b.fs);
+      CHECK(a.m == b.m);
+      CHECK(a.broke == b.broke);
+      CHECK(with.law.normal_force(with.state) == without.law.normal_force(without.state));
+      CHECK(with.law.shear_force(with.state) == without.law.shear_force(without.state));
+      CHECK(with.law.moment(with.state) == without.law.moment(without.state));
+      CHECK(with.law.bonded(with.state) == without.law.bonded(without.state));
+      CHECK(with.law.failure(with.state) == without.law.failure(without.state));
+    }
+  }
+}
+
+TEST_CASE("Energy ledger: total() is slip + rolling + damping + the bond tallies, and += adds every tally",
+          "[energy][ledger]") {
+  EnergyLedger<double> a;
+  a.slip = 1;
+  a.rolling = 2;
+  a.damping = 4;
+  a.bond = {1024, 8, 16, 32};  // bond[none] is never a bond energy
+  CHECK(a.bond_total() == 56);
+  CHECK(a.total() == 63);
+  EnergyLedger<double> b = a;
+  b += a;
+  CHECK(b.slip == 2);
+  CHECK(b.rolling == 4);
+  CHECK(b.damping == 8);
+  CHECK(b.bond[3] == 64);
+  CHECK(b.total() == 126);
+  static_assert(!NullLedger::enabled && EnergyLedger<float>::enabled);
+}

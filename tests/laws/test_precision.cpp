@@ -1,0 +1,72 @@
+// float against double on the same paths: the relative difference stays within a bound set by
+// float epsilon and the number of incremental steps.
+#include <algorithm>
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <limits>
+#include <random>
+#include <vector>
+
+#include "law_test_support.hpp"
+
+using namespace microcontact;
+using law_test::DrivenContact;
+
+namespace {
+/// Drives the same path with a float and a double law. Incremental springs accumulate one
+/// rounding of their force per step, so the bound is a few float epsilons times the step count
+/// times the largest force (or moment) of the path.
+template <template <class> class Law>
+void compare(std::mt19937_64& rng, double constant_overlap, double bond_strength, const Parameters<double>& pd) {
+  Parameters<float> pf;
+  pf.kn = float(pd.kn);
+  pf.ks = float(pd.ks);
+  pf.mu = float(pd.mu);
+  pf.shear_strength = float(pd.shear_strength);
+  pf.width = float(pd.width);
+  pf.residual = float(pd.residual);
+  const auto path = law_test::random_path<double>(rng, 4, 75, constant_overlap);
+  DrivenContact<Law<double>> d(pd);
+  DrivenContact<Law<float>> f(pf);
+  d.step.bond_strength = bond_strength;
+  f.step.bond_strength = float(bond_strength);
+  double fn_max = 0, fs_max = 0, m_max = 0;
+  std::vector<Response<double>> rd;
+  std::vector<Response<float>> rf;
+  for (const auto& p : path) {
+    rd.push_back(d.move_to(p));
+    rf.push_back(f.move_to({float(p.overlap), float(p.shear), float(p.rotation)}));
+    fn_max = std::max(fn_max, std::abs(rd.back().fn));
+    fs_max = std::max(fs_max, std::abs(rd.back().fs));
+    m_max = std::max(m_max, std::abs(rd.back().m));
+  }
+  const double bound = 4 * double(path.size()) * std::numeric_limits<float>::epsilon();
+  for (std::size_t k = 0; k < path.size(); ++k) {
+    CHECK(std::abs(rf[k].fn - rd[k].fn) <= bound * fn_max);
+    CHECK(std::abs(rf[k].fs - rd[k].fs) <= bound * fs_max);
+    CHECK(std::abs(rf[k].m - rd[k].m) <= bound * m_max);
+    CHECK(rf[k].broke == rd[k].broke);
+  }
+}
+}  // namespace
+
+TEST_CASE("Precision: float against double, unbonded law with varying F_n (Eqs. 1, 2, 8)", "[precision][random]") {
+  std::mt19937_64 rng(21);
+  for (int n = 0; n < 100; ++n) compare<RollingFrictionContact>(rng, -1, 0, {});
+}
+
+TEST_CASE("Precision: float against double, bonded nonlinear law softening on Eq. 9", "[precision][random][eq9]") {
+  Parameters<double> p;
+  p.shear_strength = 1e9;
+  p.residual = 1e-6;
+  std::mt19937_64 rng(22);
+  for (int n = 0; n < 100; ++n) compare<BondedNonlinearContact>(rng, 1e-5, 1e4, p);
+}
+
+TEST_CASE("Precision: float against double, the paper's bonded law away from its thresholds (Eqs. 1, 2, 11)",
+          "[precision][random][eq11]") {
+  Parameters<double> p;
+  p.shear_strength = 1e9;
+  std::mt19937_64 rng(23);
+  for (int n = 0; n < 100; ++n) compare<BondedContact>(rng, 1e-5, 1e5, p);
+}

@@ -1,0 +1,131 @@
+// Validation at the boundary: invalid_parameter names the parameter, its value and the allowed range.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "law_test_support.hpp"
+
+using namespace microcontact;
+
+namespace {
+constexpr double infinity = std::numeric_limits<double>::infinity();
+const double not_a_number = std::nan("");
+
+template <class Make>
+void expect_invalid(Make make, const std::string& name, double value, const std::string& range) {
+  try {
+    make();
+    FAIL("no invalid_parameter for '" << name << "' = " << value);
+  } catch (const invalid_parameter& e) {
+    CHECK(e.name() == name);
+    if (std::isnan(value)) {
+      CHECK(std::isnan(e.value()));
+    } else {
+      CHECK(e.value() == value);
+    }
+    const std::string what = e.what();
+    CHECK(what.find("'" + name + "'") != std::string::npos);
+    CHECK(what.find(range) != std::string::npos);
+  }
+}
+
+template <class Law>
+void expect_invalid_law(double Parameters<double>::*field, double value, const std::string& name,
+                        const std::string& range) {
+  Parameters<double> p;
+  p.*field = value;
+  expect_invalid([&] { Law law(p); }, name, value, range);
+}
+
+using DampedLaw = ContactLaw<double, LinearNormal, CoulombTangential, NoRolling, ViscousDamping>;
+}  // namespace
+
+TEST_CASE("Validation: the message names the parameter, the value and the range", "[validation]") {
+  Parameters<double> p;
+  p.kn = -5;
+  try {
+    FrictionalContactd law(p);
+    FAIL("no exception");
+  } catch (const invalid_parameter& e) {
+    CHECK(std::string(e.what()) == "invalid parameter 'kn' = -5: must be finite and > 0");
+  }
+  CHECK_THROWS_AS(FrictionalContactd(p), std::invalid_argument);
+}
+
+TEST_CASE("Validation: stiffnesses negative, zero or non-finite", "[validation][eq1][eq2]") {
+  for (double v : {-1.0, 0.0, infinity, -infinity, not_a_number}) {
+    expect_invalid_law<FrictionalContactd>(&Parameters<double>::kn, v, "kn", "finite and > 0");
+    expect_invalid_law<FrictionalContactd>(&Parameters<double>::ks, v, "ks", "finite and > 0");
+  }
+}
+
+TEST_CASE("Validation: friction mu < 0 or non-finite; R_tb < 0", "[validation][eq2]") {
+  for (double v : {-0.1, infinity, not_a_number}) {
+    expect_invalid_law<FrictionalContactd>(&Parameters<double>::mu, v, "mu", "finite and >= 0");
+    expect_invalid_law<BondedContactd>(&Parameters<double>::shear_strength, v, "shear_strength", "finite and >= 0");
+  }
+  Parameters<double> p;
+  p.mu = 0;
+  CHECK_NOTHROW(FrictionalContactd(p));
+}
+
+TEST_CASE("Validation: width B <= 0 or non-finite, wherever a rolling part uses it", "[validation][eq4]") {
+  for (double v : {0.0, -4e-4, infinity, not_a_number}) {
+    expect_invalid_law<RollingFrictionContactd>(&Parameters<double>::width, v, "width", "finite and > 0");
+    expect_invalid_law<BondedContactd>(&Parameters<double>::width, v, "width", "finite and > 0");
+    expect_invalid_law<BondedNonlinearContactd>(&Parameters<double>::width, v, "width", "finite and > 0");
+  }
+  Parameters<double> p;
+  p.width = 0;  // each part validates only what it uses
+  CHECK_NOTHROW(FrictionalContactd(p));
+}
+
+TEST_CASE("Validation: the Eq. 9 residual outside (0, 1)", "[validation][eq9]") {
+  for (double v : {0.0, 1.0, -0.1, 1.5, infinity, not_a_number})
+    expect_invalid_law<BondedNonlinearContactd>(&Parameters<double>::residual, v, "residual", "in (0, 1)");
+  Parameters<double> p;
+  p.residual = 0;
+  CHECK_NOTHROW(BondedContactd(p));
+}
+
+TEST_CASE("Validation: negative or non-finite damping ratios", "[validation][damping]") {
+  for (double v : {-0.1, infinity, not_a_number}) {
+    expect_invalid_law<DampedLaw>(&Parameters<double>::damping_normal, v, "damping_normal", "finite and >= 0");
+    expect_invalid_law<DampedLaw>(&Parameters<double>::damping_shear, v, "damping_shear", "finite and >= 0");
+  }
+}
+
+TEST_CASE("Validation: Eq. 12 and callable strength floor, ceiling, coefficients, strain limit", "[validation][eq12]") {
+  using Eq12 = Eq12Strength<double>;
+  for (double v : {-1.0, infinity, not_a_number}) {
+    expect_invalid([&] { Eq12({}, v); }, "strength floor", v, "finite and >= 0");
+    expect_invalid([&] { make_strength([](double) { return 1.0; }, v, 2.0); }, "strength floor", v, "finite and >= 0");
+  }
+  for (double v : {0.0, infinity, not_a_number}) {
+    expect_invalid([&] { Eq12({}, 0.0, v); }, "strength ceiling", v, "finite and > 0");
+    expect_invalid([&] { make_strength([](double) { return 1.0; }, 0.0, v); }, "strength ceiling", v, "finite and > 0");
+  }
+  expect_invalid([&] { Eq12({}, 100.0, 50.0); }, "strength ceiling", 50.0, ">= the floor");
+  expect_invalid([&] { make_strength([](double) { return 1.0; }, 100.0, 50.0); }, "strength ceiling", 50.0,
+                 ">= the floor");
+  Eq12::Coefficients c;
+  c.numerator[1] = not_a_number;
+  expect_invalid([&] { Eq12{c}; }, "Eq. 12 numerator coefficient", not_a_number, "finite");
+  c = {};
+  c.denominator[3] = -infinity;
+  expect_invalid([&] { Eq12{c}; }, "Eq. 12 denominator coefficient", -infinity, "finite");
+  expect_invalid([&] { Eq12({}, 0.0, -1.0, 0.0); }, "strain_limit", 0.0, "finite and > 0");
+  for (double v : {-1.0, infinity, not_a_number})
+    expect_invalid([&] { ConstantStrength<double>{v}; }, "bond_strength", v, "finite and >= 0");
+}
+
+TEST_CASE("Validation: critical_time_step stiffnesses and bodies", "[validation][time_step]") {
+  const auto disk = Body<double>::disk(1e-3, 1e-3);
+  expect_invalid([&] { critical_time_step(disk, disk, -1.0, 1.0, 1.0); }, "kn", -1.0, "finite and > 0");
+  expect_invalid([&] { critical_time_step(disk, disk, 1.0, -1.0, 1.0); }, "ks", -1.0, "finite and >= 0");
+  expect_invalid([&] { critical_time_step(disk, disk, 1.0, 1.0, not_a_number); }, "kr", not_a_number, "finite and >= 0");
+  const auto wall = Body<double>::wall();
+  expect_invalid([&] { critical_time_step(wall, wall, 1.0, 1.0, 1.0); }, "body mass or inertia", 0.0,
+                 "at least one body");
+}
