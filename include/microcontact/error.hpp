@@ -20,7 +20,7 @@ class invalid_parameter : public std::invalid_argument {
  private:
   static std::string message(const std::string& name, double value, const std::string& range) {
     std::ostringstream s;
-    s.precision(17);
+    s.precision(15);  // readable: -0.1, not -0.10000000000000001
     s << "invalid parameter '" << name << "' = " << value << ": must be " << range;
     return s.str();
   }
