@@ -13,7 +13,8 @@ using Vector2 = microcontact::Vector2<T>;
 
 /// PFC-style stress servo on a wall: each step the wall's normal speed is
 ///   v = G (sigma_measured - sigma_target),  G = relaxation * A / (K_n N_c dt),
-/// capped at `max_speed`; A = length x thickness, N_c the wall's contacts (at least 1).
+/// capped at `max_speed`; A = length x thickness, N_c the wall's contacts (at least 1); sigma_measured from
+/// the spring forces (RigidWall::spring_force).
 /// With relaxation < 1 the wall does not overshoot in one step (PFC uses 0.5).
 template <class T>
 struct Servo {
@@ -40,11 +41,17 @@ struct RigidWall {
 
   // Filled by the world each step.
   Vector2<T> force = Vector2<T>::Zero();  ///< force the particles exert on the wall this step, N
-  int contacts = 0;                       ///< contacts with a compressive normal force this step
-  double work = 0;                        ///< E_w: work done by the wall on the particles since the start, J
+  /// The same without the contact dashpots: what the servo reads (a dashpot feeds the wall's own velocity
+  /// back into its force and would make the servo ring).
+  Vector2<T> spring_force = Vector2<T>::Zero();
+  int contacts = 0;  ///< contacts with a compressive normal force this step
+  double work = 0;   ///< E_w: work done by the wall on the particles since the start, J
 
   /// Compressive normal stress on the wall, Pa: -force . normal / (length x thickness).
   T stress(T measured_length, T thickness) const noexcept { return -force.dot(normal) / (measured_length * thickness); }
+  T spring_stress(T measured_length, T thickness) const noexcept {
+    return -spring_force.dot(normal) / (measured_length * thickness);
+  }
 
   microcontact::Wall<T> kinematic(const Vector2<T>& moved_velocity) const noexcept {
     microcontact::Wall<T> w;

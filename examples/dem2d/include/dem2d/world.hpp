@@ -315,9 +315,16 @@ void World<P, W, L>::wall_forces() {
     RigidWall<T>& wall = walls_[w];
     const T gap = (Vector2<T>(p.x[i], p.y[i]) - wall.point).dot(wall.normal);
     if (gap >= p.radius[i] && idle<W>(c.state)) continue;
-    const Loads loads =
-        apply(wall_law_, c.state, microcontact::disk_wall(disk(i), wall.kinematic(moved_velocity_[w]), dt), i);
+    const microcontact::ContactGeometry<T> g = microcontact::disk_wall(disk(i), wall.kinematic(moved_velocity_[w]), dt);
+    const Loads loads = apply(wall_law_, c.state, g, i);
     wall.force -= loads.total.force_i;
+    if constexpr (W::DampingPart::present) {
+      const microcontact::Response<T> spring{W::normal_force(c.state), W::shear_force(c.state), W::moment(c.state),
+                                             microcontact::Failure::none};
+      wall.spring_force -= microcontact::pair_load(g, spring).force_i;
+    } else {
+      wall.spring_force -= loads.total.force_i;
+    }
     if (loads.total.force_i.dot(wall.normal) > T(0)) ++wall.contacts;
   }
 }
@@ -333,7 +340,7 @@ void World<P, W, L>::move_walls(T dt) {
       const Servo<T>& s = wall.servo;
       const T area = wall_length(w) * settings_.thickness;
       const T gain = s.relaxation * area / (wall_law_.normal().stiffness() * T(std::max(wall.contacts, 1)) * dt);
-      const T speed = std::clamp(gain * (wall.stress(wall_length(w), settings_.thickness) - s.target_stress),
+      const T speed = std::clamp(gain * (wall.spring_stress(wall_length(w), settings_.thickness) - s.target_stress),
                                  -s.max_speed, s.max_speed);
       wall.velocity += -wall.normal * (speed + wall.velocity.dot(wall.normal));
     }
@@ -417,6 +424,7 @@ void World<P, W, L>::step() {
   }
   for (RigidWall<T>& w : walls_) {
     w.force.setZero();
+    w.spring_force.setZero();
     w.contacts = 0;
   }
   pair_forces();
