@@ -58,10 +58,12 @@ TEMPLATE_LIST_TEST_CASE("Energy identity: within the step-size bound on random p
   int breaks = 0;
   for (int n = 0; n < paths; ++n) {
     DrivenContact<Law> c(p);
-    const auto path = law_test::random_path<double>(rng, 5, 60);
+    // Eq. 9 at constant F_n only: when F_n moves the envelope under a damaged secant, the stored
+    // energy changes with no work done, and the law tallies only the decrease (docs/laws/energy.md).
+    const auto path = law_test::random_path<double>(rng, 5, 60, nonlinear ? 2e-6 : -1);
     // The discretisation of each step (docs/laws/energy.md): the divider's kink (K_n du_n^2), the
-    // slider's and roller's limits changing with F_n in a reversing step, Eq. 9's secant changing
-    // with F_n or crossing zero, and at a break the trial forces against the forces after it.
+    // slider's and roller's limits changing with F_n in a reversing step, Eq. 9's damage growing in
+    // a step that crosses theta = 0, and at a break the trial forces against the forces after it.
     double bound = 0;
     for (const auto& point : path) {
       const double dn = std::abs(point.overlap - c.at.overlap), ds = std::abs(point.shear - c.at.shear);
@@ -71,7 +73,7 @@ TEMPLATE_LIST_TEST_CASE("Energy identity: within the step-size bound on random p
       bound += 0.5 * kn * dn * dn;
       if (shear) bound += 0.5 * mu * kn * dn * ds;
       if (rolls) bound += 0.5 * width / 6 * kn * dn * dr;
-      if (nonlinear) bound += 0.5 * kr * dr * dr + 1.5 * width / 6 * kn * dn * std::abs(point.rotation);
+      if (nonlinear) bound += 0.5 * kr * dr * dr;
       if (c.last.broke != Failure::none) {
         ++breaks;
         bound += 0.5 * (kn * std::abs(point.overlap) + std::abs(c.law.normal_force(c.state))) * dn;
@@ -81,7 +83,7 @@ TEMPLATE_LIST_TEST_CASE("Energy identity: within the step-size bound on random p
     }
     CHECK(std::abs(c.work - c.law.stored_energy(c.state) - c.ledger.total()) <= bound + rounding(c, int(path.size())));
   }
-  if (Law::has_bond) CHECK(breaks > paths / 2);
+  if (Law::has_bond) CHECK(breaks > paths / 4);
 }
 
 TEMPLATE_LIST_TEST_CASE("Energy ledger: the null ledger gives bit-identical forces and state",

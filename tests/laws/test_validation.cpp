@@ -124,7 +124,8 @@ TEST_CASE("Validation: critical_time_step stiffnesses and bodies", "[validation]
   const auto disk = Body<double>::disk(1e-3, 1e-3);
   expect_invalid([&] { critical_time_step(disk, disk, -1.0, 1.0, 1.0); }, "kn", -1.0, "finite and > 0");
   expect_invalid([&] { critical_time_step(disk, disk, 1.0, -1.0, 1.0); }, "ks", -1.0, "finite and >= 0");
-  expect_invalid([&] { critical_time_step(disk, disk, 1.0, 1.0, not_a_number); }, "kr", not_a_number, "finite and >= 0");
+  expect_invalid([&] { critical_time_step(disk, disk, 1.0, 1.0, not_a_number); }, "kr", not_a_number,
+                 "finite and >= 0");
   const auto wall = Body<double>::wall();
   expect_invalid([&] { critical_time_step(wall, wall, 1.0, 1.0, 1.0); }, "body mass or inertia", 0.0,
                  "at least one body");
