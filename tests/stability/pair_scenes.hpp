@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <vector>
 
 #include "pair_stepper.hpp"
 
@@ -143,6 +144,24 @@ struct BondedPair {
     return 2.0 / std::sqrt(omega2);
   }
 };
+
+/// Bonded pairs over the extremes of issue 4, each in every mode: K_n/K_s 0.1..10, B from
+/// 1e-3 r to 2 r (r the smaller radius), radius ratio 1 and 0.3.
+inline std::vector<BondedPair<double>> stable_step_grid() {
+  std::vector<BondedPair<double>> scenes;
+  for (double stiffness_ratio : {0.1, 1.0, 10.0})
+    for (double width : {1e-3, 0.1, 0.5, 1.0, 2.0})
+      for (double radius_ratio : {1.0, 0.3})
+        for (Mode mode : {Mode::tension, Mode::shear, Mode::rotation, Mode::all}) {
+          BondedPair<double> s;
+          s.params.ks = s.params.kn / stiffness_ratio;
+          s.radius_b = s.radius_a * radius_ratio;
+          s.params.width = width * s.radius_b;
+          s.mode = mode;
+          scenes.push_back(s);
+        }
+  return scenes;
+}
 
 /// "Stable": over `steps` steps the total energy (kinetic + stored + dissipated) stays finite
 /// and never exceeds `growth` times its initial value. Velocity Verlet below its limit keeps

@@ -2,7 +2,6 @@
 // found by bisection on bonded pairs (issue 4, section 2).
 #include <catch2/catch.hpp>
 #include <cmath>
-#include <vector>
 
 #include "pair_scenes.hpp"
 
@@ -15,23 +14,6 @@ constexpr Mode all_modes[] = {Mode::tension, Mode::shear, Mode::rotation, Mode::
 
 double bisected_step(const BondedPair<double>& scene, long steps) {
   return stability::largest_stable_step([&](double dt) { return scene.stepper(dt); }, scene.helper_step(), steps);
-}
-
-/// Pairs over the extremes of issue 4: K_n/K_s 0.1..10, B from 1e-3 r to 2 r, radius ratio 1 and 0.3.
-std::vector<BondedPair<double>> grid() {
-  std::vector<BondedPair<double>> scenes;
-  for (double stiffness_ratio : {0.1, 1.0, 10.0})
-    for (double width : {1e-3, 0.1, 0.5, 1.0, 2.0})
-      for (double radius_ratio : {1.0, 0.3})
-        for (Mode mode : all_modes) {
-          BondedPair<double> s;
-          s.params.ks = s.params.kn / stiffness_ratio;
-          s.radius_b = s.radius_a * radius_ratio;
-          s.params.width = width * s.radius_b;  // B relative to the smaller disk
-          s.mode = mode;
-          scenes.push_back(s);
-        }
-  return scenes;
 }
 
 }  // namespace
@@ -54,7 +36,7 @@ TEST_CASE("Verlet limit 2/omega_max: the bisected stable step of a bonded pair m
 TEST_CASE("critical_time_step is conservative for every mode, and within sqrt(2) of the fastest mode", "[time_step]") {
   // The helper bounds omega_max^2 by max(K_n/mu_n, K_s/mu_t + K_r/mu_r); the shear-rolling block
   // is a sum of two rank-one stiffnesses, so its top eigenvalue lies between half that sum and the sum.
-  for (const auto& scene : grid()) {
+  for (const auto& scene : stability::stable_step_grid()) {
     const double ratio = scene.exact_limit() / scene.helper_step();
     INFO("mode " << stability::to_string(scene.mode) << ", Kn/Ks " << scene.params.kn / scene.params.ks << ", B/r "
                  << scene.params.width / scene.radius_b << ", r_b/r_a " << scene.radius_b / scene.radius_a);
@@ -64,7 +46,7 @@ TEST_CASE("critical_time_step is conservative for every mode, and within sqrt(2)
 }
 
 TEST_CASE("critical_time_step: bisection over the extremes grid confirms the mode analysis", "[time_step][long]") {
-  for (const auto& scene : grid()) {
+  for (const auto& scene : stability::stable_step_grid()) {
     INFO("mode " << stability::to_string(scene.mode) << ", Kn/Ks " << scene.params.kn / scene.params.ks << ", B/r "
                  << scene.params.width / scene.radius_b << ", r_b/r_a " << scene.radius_b / scene.radius_a);
     const double bisected = bisected_step(scene, 100000);
