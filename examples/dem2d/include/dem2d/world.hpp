@@ -21,6 +21,12 @@
 #include "microcontact/ledger.hpp"
 #include "microcontact/time_step.hpp"
 
+#if defined(__GNUC__) || defined(__clang__)
+#define DEM2D_FLATTEN __attribute__((flatten))
+#else
+#define DEM2D_FLATTEN
+#endif
+
 namespace dem2d {
 
 /// The default wall law: linear normal spring, frictionless, no rolling resistance.
@@ -286,8 +292,9 @@ typename World<P, W, L>::Loads World<P, W, L>::apply(const Law& law, typename La
   return loads;
 }
 
+// The hot loop: `flatten` inlines the kinematics and the law into it (GCC and Clang).
 template <class P, class W, class L>
-void World<P, W, L>::pair_forces() {
+DEM2D_FLATTEN void World<P, W, L>::pair_forces() {
   Particles<T>& p = particles_;
   const T dt = context_.dt;
   for (auto& c : pairs_.contacts()) {
