@@ -1,13 +1,14 @@
 // Per-contact update cost of each composition of parts, on a batch of 1e5 contacts in the
 // steady state of a quasi-static DEM step (docs/performance.md, "Per-contact update cost").
-// Names: BM_contact/<composition>/<scalar>/<contacts> and BM_handwritten/minimal/<scalar>/<contacts>,
-// scalar double or float, contacts 100000 (the targets) or 10000.
+// Names: BM_contact/<composition>/<scalar>[/grouped]/<contacts> and the same for BM_handwritten/minimal;
+// scalar double or float; contacts 100000 (the targets) or 10000, shuffled, or grouped by bond.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -26,11 +27,16 @@ Parameters<T> table3() {
   return p;
 }
 
-/// One batch per scalar, made once: every benchmark starts from the same contacts.
+/// One batch per scalar, made once: every benchmark starts from the same contacts, in their
+/// shuffled order or grouped by bond (the first n of them, bonded first).
 template <class T>
-const ContactBatch<T>& shared_batch() {
-  static const ContactBatch<T> batch = make_batch<T>(table3<double>());
-  return batch;
+const ContactBatch<T>& shared_batch(std::size_t n, bool grouped) {
+  static const ContactBatch<T> shuffled = make_batch<T>(table3<double>());
+  static std::map<std::size_t, ContactBatch<T>> by_bond;
+  if (!grouped) return shuffled;
+  auto it = by_bond.find(n);
+  if (it == by_bond.end()) it = by_bond.emplace(n, grouped_by_bond(shuffled, n)).first;
+  return it->second;
 }
 
 /// The timed kernel: one step of the first `n` contacts of the batch. Not inlined, so that its code
@@ -56,11 +62,11 @@ template <class Law, class Ledger>
 }
 
 template <class Law, class Ledger>
-void BM_law(benchmark::State& bm) {
+void BM_law(benchmark::State& bm, bool grouped) {
   using T = typename Law::Scalar;
-  const ContactBatch<T>& batch = shared_batch<T>();
+  const std::size_t n = std::min(std::size_t(bm.range(0)), shared_batch<T>(0, false).size());  // the first n
+  const ContactBatch<T>& batch = shared_batch<T>(n, grouped);
   const Law law(table3<T>());
-  const std::size_t n = std::min(std::size_t(bm.range(0)), batch.size());  // the first n contacts
   std::vector<typename Law::State> states(n);
   for (std::size_t i = 0; i < n; ++i) {
     if (batch.regime[i] == Regime::bonded) law.install_bond(states[i]);
@@ -95,11 +101,13 @@ void BM_law(benchmark::State& bm) {
   bm.counters["sliding"] = double(sliding) / double(n);
 }
 
-/// Registers BM_.../<composition>/<scalar>/<contacts>: the 1e5 contacts of the targets (several MB,
-/// beyond L2: the update streams its data from L3), and 1e4 (within L2: the cost of the law itself).
+/// Registers <name>/<scalar>/<contacts>, the contacts in shuffled order: 1e5 (the targets; several MB,
+/// beyond L2) and 1e4 (within L2); and <name>/<scalar>/grouped/<contacts>: 1e5 grouped by bond.
 template <class Law, class Ledger>
 void add(const std::string& name, const char* scalar) {
-  benchmark::RegisterBenchmark((name + "/" + scalar).c_str(), &BM_law<Law, Ledger>)->Arg(100000)->Arg(10000);
+  const std::string full = name + "/" + scalar;
+  benchmark::RegisterBenchmark(full.c_str(), &BM_law<Law, Ledger>, false)->Arg(100000)->Arg(10000);
+  benchmark::RegisterBenchmark((full + "/grouped").c_str(), &BM_law<Law, Ledger>, true)->Arg(100000);
 }
 
 /// The compositions: the five that issue 2 names, and the steps between them for the cost table.

@@ -2,11 +2,14 @@
 /// (docs/performance.md).
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <numeric>
 #include <random>
+#include <type_traits>
 #include <vector>
 
 #include "microcontact/increment.hpp"
@@ -140,6 +143,30 @@ ContactBatch<T> make_batch(const Parameters<double>& p, const BatchSpec& spec = 
     }
   }
   return b;
+}
+
+/// The first `n` contacts of `b`, the bonded ones first (in their order), then the others: the order
+/// of a host that keeps its bonded contacts apart, so that the bonded/unbonded branch is predictable.
+template <class T>
+ContactBatch<T> grouped_by_bond(const ContactBatch<T>& b, std::size_t n) {
+  std::vector<std::size_t> order(n);
+  std::iota(order.begin(), order.end(), std::size_t(0));
+  std::stable_partition(order.begin(), order.end(), [&b](std::size_t i) { return b.regime[i] == Regime::bonded; });
+  const auto pick = [&order](const auto& from) {
+    std::remove_cv_t<std::remove_reference_t<decltype(from)>> to(order.size());
+    for (std::size_t k = 0; k < order.size(); ++k) to[k] = from[order[k]];
+    return to;
+  };
+  ContactBatch<T> g;
+  g.context = b.context;
+  g.regime = pick(b.regime);
+  g.preload = pick(b.preload);
+  for (int k = 0; k < 2; ++k) {
+    const StepIncrements<T>& from = b.steps[k];
+    g.steps[k] = {pick(from.overlap),         pick(from.d_shear),        pick(from.d_rotation),
+                  pick(from.normal_velocity), pick(from.shear_velocity), pick(from.effective_mass)};
+  }
+  return g;
 }
 
 }  // namespace microcontact::bench

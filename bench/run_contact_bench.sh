@@ -1,0 +1,93 @@
+#!/usr/bin/env bash
+# Per-contact update cost (docs/performance.md, "Per-contact update cost"): builds microcontact_bench
+# in Release, runs every composition with repetitions, and prints the markdown table of medians with
+# the ratios of the targets, all from the one run.
+#   bench/run_contact_bench.sh [BUILD_DIR] [extra Google Benchmark options]
+# Environment: BENCH_CPU (the core to pin to with taskset, default 1; empty: no pinning),
+# BENCH_REPETITIONS (default 10), BENCH_MIN_TIME (seconds per repetition, default 0.1).
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+build=${1:-${TMPDIR:-/tmp}/microcontact-bench}
+shift $(($# > 0 ? 1 : 0))
+cpu=${BENCH_CPU-1}
+repetitions=${BENCH_REPETITIONS:-10}
+min_time=${BENCH_MIN_TIME:-0.1}
+
+cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release \
+  -DMICROCONTACT_BUILD_TESTS=OFF -DMICROCONTACT_BUILD_EXAMPLES=OFF >/dev/null
+cmake --build "$build" --target microcontact_bench -j 2 >/dev/null
+
+pin=()
+if [[ -n $cpu ]] && command -v taskset >/dev/null && taskset -c "$cpu" true 2>/dev/null; then
+  pin=(taskset -c "$cpu")
+fi
+csv="$build/bench/contact_bench.csv"
+command=("${pin[@]}" "$build/bench/microcontact_bench" --benchmark_repetitions="$repetitions"
+  --benchmark_report_aggregates_only=true --benchmark_enable_random_interleaving=true
+  --benchmark_min_time="$min_time" --benchmark_out="$csv" --benchmark_out_format=csv "$@")
+echo "running: ${command[*]}" >&2
+"${command[@]}" >&2
+
+echo "machine: $(lscpu | sed -n 's/^Model name: *//p'), $(nproc) cores; load average $(cut -d' ' -f1-3 /proc/loadavg)"
+echo "compiler: $(sed -n 's/^CMAKE_CXX_COMPILER:[A-Z]*=//p' "$build/CMakeCache.txt") ($("$(sed -n 's/^CMAKE_CXX_COMPILER:[A-Z]*=//p' "$build/CMakeCache.txt")" --version | head -n 1)), -O3 -DNDEBUG (CMAKE_BUILD_TYPE=Release), no -march"
+echo "medians of $repetitions repetitions, ns per contact update; ratio = time / BM_handwritten/minimal, same scalar and batch"
+echo
+awk -F, '
+  function unquote(s) { gsub(/"/, "", s); return s }
+  function yes(ok) { return ok ? "yes" : "no" }
+  NR == 1 || !header_seen {
+    if ($1 == "name") { for (i = 1; i <= NF; ++i) col[unquote($i)] = i; header_seen = 1 }
+    next
+  }
+  {
+    name = unquote($1)
+    if (name !~ /_median$/) next
+    sub(/_median$/, "", name)
+    k = split(name, part, "/")  # BM_x / composition / scalar [/ grouped] / contacts
+    key = (part[1] == "BM_handwritten" ? "handwritten" : part[2]) "/" part[3] "/" (k == 5 ? "g" : "") part[k]
+    ns[key] = $col["per_contact"] * 1e9
+    bytes[key] = $col["state_bytes"]
+    bonded[key] = $col["bonded"]
+    sliding[key] = $col["sliding"]
+  }
+  END {
+    if (!("full/double/100000" in ns)) { print "no medians in the output: run with at least 2 repetitions" > "/dev/stderr"; exit 1 }
+    n = split("handwritten minimal plastic_rolling bonded_rolling full_noledger full nonlinear full_damped", order, " ")
+    parts["handwritten"] = "minimal law written by hand (the floor)"
+    parts["minimal"] = "LinearNormal + CoulombTangential"
+    parts["plastic_rolling"] = "minimal + PlasticRolling"
+    parts["bonded_rolling"] = "minimal + SimplifiedRolling (bonded)"
+    parts["full_noledger"] = "BondedNormal + BondedTangential + SimplifiedRolling"
+    parts["full"] = "full_noledger + EnergyLedger"
+    parts["nonlinear"] = "BondedNormal + BondedTangential + NonlinearRolling + EnergyLedger"
+    parts["full_damped"] = "full + ViscousDamping"
+    print "| benchmark | parts | state bytes | 1e5 shuffled | ratio | 1e5 grouped | ratio | 1e4 shuffled | ratio | bonded | sliding |"
+    print "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|"
+    split("double float", scalars, " ")
+    for (s = 1; s <= 2; ++s) for (k = 1; k <= n; ++k) {
+      c = order[k]; f = "handwritten/" scalars[s] "/"; p = c "/" scalars[s] "/"
+      if (!((p "100000") in ns)) continue
+      label = (c == "handwritten") ? "BM_handwritten/minimal" : "BM_contact/" c
+      printf "| `%s/%s` | %s | %d | %.2f | %.3f | %.2f | %.3f | %.2f | %.3f | %.3f | %.3f |\n", label, scalars[s],
+             parts[c], bytes[p "100000"], ns[p "100000"], ns[p "100000"] / ns[f "100000"], ns[p "g100000"],
+             ns[p "g100000"] / ns[f "g100000"], ns[p "10000"], ns[p "10000"] / ns[f "10000"], bonded[p "100000"],
+             sliding[p "100000"]
+    }
+    print ""
+    print "| target (1e5 contacts) | shuffled | met | grouped by bond | met |"
+    print "|---|---:|---|---:|---|"
+    a = ns["full/double/100000"]; b = ns["full/double/g100000"]
+    printf "| `full`, double: <= 4 ns per contact | %.2f ns | %s | %.2f ns | %s |\n", a, yes(a <= 4), b, yes(b <= 4)
+    for (s = 1; s <= 2; ++s) {
+      a = ns["full/" scalars[s] "/100000"] / ns["full_noledger/" scalars[s] "/100000"]
+      b = ns["full/" scalars[s] "/g100000"] / ns["full_noledger/" scalars[s] "/g100000"]
+      printf "| ledger, %s: `full` / `full_noledger` <= 1.15 | %.3f | %s | %.3f | %s |\n", scalars[s], a, yes(a <= 1.15), b,
+             yes(b <= 1.15)
+    }
+    for (s = 1; s <= 2; ++s) {
+      a = ns["minimal/" scalars[s] "/100000"] / ns["handwritten/" scalars[s] "/100000"]
+      b = ns["minimal/" scalars[s] "/g100000"] / ns["handwritten/" scalars[s] "/g100000"]
+      printf "| %s: `minimal` / `BM_handwritten/minimal` <= 1.05 | %.3f | %s | %.3f | %s |\n", scalars[s], a,
+             yes(a <= 1.05), b, yes(b <= 1.05)
+    }
+  }' "$csv"
