@@ -47,8 +47,7 @@ TEST_CASE(
   }
 }
 
-TEST_CASE("Eq. 11: the rolling break needs |M| strictly above (sqrt3 R_nb + F_n) B / 6, in one step or many",
-          "[rolling][eq11][bond]") {
+TEST_CASE("Eq. 11: the rolling break needs |M| strictly above (sqrt3 R_nb + F_n) B / 6", "[rolling][eq11][bond]") {
   const double fn = 6200;
   const SimplifiedRolling<double> rolling{Parameters<double>{}};
   const double limit = (width / 6) * (sqrt3 * strength + fn);  // evaluated as the law does
