@@ -18,7 +18,7 @@ enum class Mode {
   tension,   ///< the disks move apart along the normal: the normal spring only
   shear,     ///< opposite tangential velocities: the shear spring and the disks' common spin
   rotation,  ///< opposite spins with no tangential slip (r_a w_a = -r_b w_b): the rolling spring, K_r = K_n B^2 / 12
-  all,       ///< every degree of freedom of both disks, pseudo-random: the contact's fastest mode
+  all,       ///< every relative motion and both spins, pseudo-random, centre of mass at rest: the fastest mode
 };
 
 inline const char* to_string(Mode m) noexcept {
@@ -83,7 +83,7 @@ struct BondedPair {
         break;
       case Mode::all:
         a.velocity = {T(0.31) * h, T(-0.77) * h};
-        b.velocity = {T(-0.53) * h, T(0.41) * h};
+        b.velocity = -(a.mass / b.mass) * a.velocity;  // no net momentum: the pair stays near the origin
         a.spin = T(0.67) * h / radius_a;
         b.spin = T(-0.23) * h / radius_b;
         break;

@@ -46,11 +46,12 @@ TEST_CASE("Long run, double: no drift over 1e6 steps", "[drift][long]") {
   check_double(0.5, {1000, 10000, 100000, 1000000});
 }
 
-TEST_CASE("Long run, float: stable, with the drift that rounding the positions causes (1e6 steps)", "[drift][long]") {
-  // In float the overlap r_a + r_b - |x_b - x_a| of a 1 mm pair is resolved to about
-  // 1.2e-7 * 1 mm = 1.2e-10 m, against oscillations of a few nm here: a random energy error
-  // of a few per cent per period that accumulates. The scheme stays stable (no exponential
-  // growth): the energy stays within an order of magnitude of its start.
+TEST_CASE("Long run, float: within 10x of the start over 1e6 steps despite the rounding of x += v dt",
+          "[drift][long]") {
+  // In float the position update x += v dt of a disk at |x| = 0.5 mm moves it by about 1e-9 m a
+  // step, some ten ulps of x: the rounding is correlated with the motion and pumps energy, so
+  // the error grows with the step count (docs/stability.md). The scheme itself stays stable
+  // over 1e6 steps: the energy stays within an order of magnitude of its start.
   const auto d = drift<float>(0.1, {1000, 1000000});
   CHECK(d[1].max_relative < 10.0);
 }
