@@ -37,7 +37,7 @@ struct Options {
   double inertial_number = 1e-3;  ///< target I at the confining pressure: sets the strain rate
   double local_damping = 0.7;     ///< Cundall's local damping coefficient
   double confining_mpa = 0.2;
-  double porosity = 0.18;  ///< porosity the disk sizes are scaled to (2D)
+  double porosity = 0.16;  ///< porosity the nominal disk sizes are scaled to (2D)
   bool help = false;
 };
 

@@ -88,7 +88,7 @@ struct LinePlot {
       for (const auto& [x, y] : s.points) p.emplace_back(px(x * x_scale), py(y * y_scale));
       svg.polyline(p, s.colour, 2, s.dash);
       if (series.size() > 1 || !s.name.empty()) {
-        svg.line(W - right + 14, legend_y, W - right + 44, legend_y, s.colour, 3);
+        svg.polyline({{W - right + 14, legend_y}, {W - right + 44, legend_y}}, s.colour, 3, s.dash);
         svg.text(W - right + 50, legend_y + 4, s.name, 12);
         legend_y += 20;
       }

@@ -1,5 +1,28 @@
-# tests/biaxial: the grading and placement units, and the biaxial example end to end (quick mode)
+# tests/biaxial: the grading and placement units, and the biaxial example end to end (quick mode).
 add_executable(biaxial_unit_tests test_grading.cpp)
 target_include_directories(biaxial_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/examples/biaxial)
 target_link_libraries(biaxial_unit_tests PRIVATE microcontact::microcontact microcontact_strict Catch2::Catch2WithMain)
 catch_discover_tests(biaxial_unit_tests PROPERTIES FAIL_REGULAR_EXPRESSION "No tests ran")
+
+if(TARGET biaxial)
+  find_package(Python3 REQUIRED COMPONENTS Interpreter)
+  set(quick_out ${CMAKE_CURRENT_BINARY_DIR}/quick)
+  # Runs the whole test on a small sample, then checks its files (check_outputs.py).
+  add_test(NAME biaxial.quick.run COMMAND $<TARGET_FILE:biaxial> --quick
+                                          --out ${quick_out})
+  set_tests_properties(biaxial.quick.run PROPERTIES FIXTURES_SETUP biaxial_quick TIMEOUT 600)
+  add_test(NAME biaxial.quick.outputs COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/check_outputs.py
+                                              ${quick_out} 0.01 1e-3)
+  set_tests_properties(biaxial.quick.outputs PROPERTIES FIXTURES_REQUIRED biaxial_quick)
+  # Bad options: exit status 2 and a message that names the option.
+  foreach(case "--rolling;sideways;--rolling" "--eta;-1;--eta" "--particles;12.5;--particles" "--frobnicate;;--frobnicate"
+          "--dt-fraction;2;--dt-fraction" "--model;quadratic;--model" "--seed;-3;--seed" "--mu;abc;--mu")
+    list(GET case 0 option)
+    list(GET case 1 value)
+    list(GET case 2 named)
+    string(REGEX REPLACE "[^a-z0-9]" "" id "${option}${value}")
+    add_test(NAME biaxial.bad_option.${id}
+             COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:biaxial> "-DARGS=${option};${value}" -DNAMED=${named}
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_usage_error.cmake)
+  endforeach()
+endif()

@@ -1,0 +1,276 @@
+// biaxial: the biaxial test of An et al. (2018), section 2.4, end to end (docs/biaxial.md).
+//
+// Built on the reference integrator examples/dem2d (dem2d::World). What this program adds on
+// top of it, in its own headers: the Fujian-sand grading (grading.hpp), random placement
+// (placement.hpp), the box and its measurements (sample_box.hpp), the stages (preparation.hpp,
+// shearing.hpp), the outputs (report.hpp, plot.hpp, pictures.hpp, svg.hpp) and progress.
+#include <sys/resource.h>
+
+#include <array>
+#include <chrono>
+#include <cstdio>
+#include <exception>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "dem2d/world.hpp"
+#include "microcontact/bond_strength.hpp"
+#include "microcontact/contact_law.hpp"
+#include "options.hpp"
+#include "pictures.hpp"
+#include "plot.hpp"
+#include "preparation.hpp"
+#include "progress.hpp"
+#include "report.hpp"
+#include "shearing.hpp"
+
+namespace biaxial {
+namespace {
+
+namespace mc = microcontact;
+
+/// The paper's bonded law with each rolling part (Table 3 for the rest).
+template <class T>
+using NoRollingBond = mc::ContactLaw<T, mc::BondedNormal, mc::BondedTangential, mc::NoRolling>;
+template <class T>
+using PlasticRollingBond = mc::ContactLaw<T, mc::BondedNormal, mc::BondedTangential, mc::PlasticRolling>;
+
+constexpr double table3_stiffness = 6.2e8;     ///< K_s (and K_n at eta = 1), N/m
+constexpr double table3_shear_strength = 1e4;  ///< R_tb, N
+constexpr double linear_bond_strength = 1e4;   ///< R_nb of the linear model, N
+
+double peak_rss_mb() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return double(u.ru_maxrss) / 1024.0;  // Linux: kB
+}
+
+std::string percent_tag(double strain) {
+  char b[16];
+  std::snprintf(b, sizeof b, "%02d", int(std::lround(100 * strain)));
+  return b;
+}
+
+void write_plots(const Shearing& sh, double initial_energy, const std::string& dir) {
+  LinePlot stress{"Deviatoric stress (Fig. 12)", "axial strain (%)", "deviatoric stress (MPa)", {}, 100, 1};
+  Series s{"sigma_1 - sigma_3", "#1b3a8c", {}};
+  for (const Row& r : sh.rows) s.points.emplace_back(r.axial_strain, r.deviatoric_stress_mpa);
+  stress.series.push_back(s);
+  stress.write(dir + "/stress_strain.svg");
+
+  LinePlot energy{"Energy evolution (Figs. 19-20)", "axial strain (%)", "energy (J, 1 m thickness)", {}, 100, 1};
+  const std::array<std::pair<const char*, const char*>, 9> names{{{"boundary E_w", "#000000"},
+                                                                  {"strain E_s", "#1f77b4"},
+                                                                  {"friction E_f", "#ff7f0e"},
+                                                                  {"rolling E_r", "#2ca02c"},
+                                                                  {"kinetic E_k", "#9467bd"},
+                                                                  {"bond E_b (tallied)", "#d62728"},
+                                                                  {"damping", "#8c564b"},
+                                                                  {"residual", "#7f7f7f"},
+                                                                  {"E_b by Eq. 18", "#d62728"}}};
+  for (std::size_t k = 0; k < names.size(); ++k) {
+    Series e{names[k].first, names[k].second, {}, k == 8 ? "6,4" : ""};
+    for (const Row& r : sh.rows) {
+      const double v[9] = {r.e_boundary,
+                           r.e_strain,
+                           r.e_friction,
+                           r.e_rolling,
+                           r.e_kinetic,
+                           r.e_bond,
+                           r.e_damping,
+                           r.e_residual,
+                           r.e_boundary + initial_energy - r.e_friction - r.e_rolling - r.e_strain - r.e_kinetic};
+      e.points.emplace_back(r.axial_strain, v[k]);
+    }
+    energy.series.push_back(e);
+  }
+  energy.write(dir + "/energy.svg");
+
+  LinePlot cracks{"Microcracks (Fig. 16)", "axial strain (%)", "number of microcracks", {}, 100, 1};
+  const std::array<std::pair<mc::Failure, const char*>, 4> modes{{{mc::Failure::none, "#000000"},
+                                                                  {mc::Failure::tension, nullptr},
+                                                                  {mc::Failure::shear, nullptr},
+                                                                  {mc::Failure::rolling, nullptr}}};
+  for (const auto& [mode, colour] : modes) {
+    Series c{mode == mc::Failure::none ? "all" : mc::to_string(mode), colour ? colour : mode_colour(mode), {}};
+    for (std::size_t i = 0; i < sh.rows.size(); ++i)
+      c.points.emplace_back(sh.rows[i].axial_strain, mode == mc::Failure::none
+                                                         ? double(sh.rows[i].microcracks)
+                                                         : double(sh.cracks_by_mode[i][std::size_t(mode)]));
+    cracks.series.push_back(c);
+  }
+  cracks.write(dir + "/microcracks_vs_strain.svg");
+}
+
+template <class Law, class Ledger>
+int run(const Options& o) {
+  using T = typename Law::Scalar;
+  const auto start = std::chrono::steady_clock::now();
+  Progress progress;
+  std::filesystem::create_directories(o.out);
+
+  const std::vector<double> diameters = sample_diameters(o);
+  double mean_d = 0;
+  for (double d : diameters) mean_d += d;
+  mean_d /= double(diameters.size());
+  mc::Parameters<T> p;
+  p.ks = T(table3_stiffness);
+  p.kn = T(o.eta * table3_stiffness);  // MODEL_NOTES 1: K_s held, K_n = eta K_s
+  p.mu = T(o.mu);
+  p.shear_strength = T(table3_shear_strength);
+  p.width = T(o.width > 0 ? o.width : o.beta * 0.5 * mean_d);  // B = beta x mean radius (nominal sizes)
+  mc::Parameters<T> wall_parameters;
+  wall_parameters.kn = p.kn;
+  dem2d::Settings<T> settings;
+  settings.local_damping = T(o.local_damping);
+  using WallLaw = dem2d::FrictionlessWall<T>;
+  dem2d::World<Law, WallLaw, Ledger> world(Law(p), WallLaw(wall_parameters), settings);
+
+  const Preparation prep = prepare(world, o, diameters, progress);
+  progress.note("prepared: " + std::to_string(world.particles().size()) + " disks, " + std::to_string(prep.bonded) +
+                " bonds, porosity " + std::to_string(prep.porosity) +
+                (prep.confined ? "" : " (confinement not converged)"));
+  const double initial_energy = world.energy().strain + world.energy().kinetic;
+
+  const mc::Eq12Strength<T> eq12;
+  const mc::ConstantStrength<T> constant{T(linear_bond_strength)};
+  const bool nonlinear = o.model == Model::nonlinear;
+  const auto strength = [&](T strain) { return nonlinear ? eq12(strain) : constant(strain); };
+  const Shearing sh = shear(world, o, 2 * prep.mean_radius, Sand::density, strength, progress);
+
+  // Outputs.
+  write_csv(o.out + "/stress_strain.csv", sh.rows);
+  for (const Snapshot& s : sh.snapshots) {
+    const std::string tag = percent_tag(s.strain);
+    write_force_chains(s, o.out + "/force_chains_" + tag + ".svg");
+    write_microcracks(s, o.out + "/microcracks_" + tag + ".svg");
+  }
+  write_plots(sh, initial_energy, o.out);
+
+  std::size_t peak = 0;
+  for (std::size_t i = 0; i < sh.rows.size(); ++i)
+    if (sh.rows[i].deviatoric_stress_mpa > sh.rows[peak].deviatoric_stress_mpa) peak = i;
+  const Row& last = sh.rows.back();
+  const dem2d::Energy& e = sh.energy;
+  const auto& modes = world.failures();
+  const double wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double particles = double(world.particles().size());
+
+  Json by_mode;
+  by_mode.add("tension", (unsigned long long)modes[1]).add("shear", (unsigned long long)modes[2]);
+  by_mode.add("rolling", (unsigned long long)modes[3]);
+  Json at_strain;
+  for (const double target : snapshot_strains()) {
+    for (const Row& r : sh.rows)
+      if (r.axial_strain >= target - 1e-9) {
+        at_strain.add(percent_tag(target), r.microcracks);
+        break;
+      }
+  }
+  Json energies;
+  energies.add("e_initial", initial_energy).add("e_boundary", e.boundary).add("e_strain", e.strain);
+  energies.add("e_strain_rolling", e.strain_rolling).add("e_friction", e.slip).add("e_rolling", e.rolling);
+  energies.add("e_kinetic", e.kinetic).add("e_bond", e.bond_total()).add("e_bond_tension", e.bond[1]);
+  energies.add("e_bond_shear", e.bond[2]).add("e_bond_rolling", e.bond[3]).add("e_damping_local", e.local);
+  energies.add("e_damping_viscous", e.viscous).add("e_residual", e.residual());
+  energies.add("e_bond_paper_eq18", e.paper_bond());
+  Json grading;
+  grading.add("assumed_curve", "P(d) = (d^q - d_min^q) / (d_max^q - d_min^q), by mass");
+  grading.add("q", prep.grading.q).add("d_min_m", prep.grading.d_min).add("d_max_m", prep.grading.d_max);
+  grading.add("d10_m", prep.d10).add("d30_m", prep.d30).add("d60_m", prep.d60);
+  grading.add("c_u", prep.coefficients.uniformity).add("c_c", prep.coefficients.curvature);
+  grading.add("radius_expansion", prep.expansion);
+  Json parameters;
+  parameters.add("model", to_string(o.model)).add("rolling", to_string(o.rolling));
+  parameters.add("kn_n_per_m", double(p.kn)).add("ks_n_per_m", double(p.ks)).add("eta", o.eta).add("mu", o.mu);
+  parameters.add("r_tb_n", double(p.shear_strength));
+  parameters.add("r_nb", nonlinear ? "Eq. 12 at the axial strain, clamped to [0, 20820] N" : "10000 N");
+  parameters.add("width_b_m", double(p.width)).add("beta", o.width > 0 ? double(p.width) / (0.5 * mean_d) : o.beta);
+  parameters.add("density_kg_per_m3", Sand::density).add("thickness_m", 1.0);
+  parameters.add("confining_mpa", o.confining_mpa).add("local_damping", o.local_damping);
+  parameters.add("porosity_target", o.porosity).add("seed", (unsigned long long)o.seed);
+  parameters.add("scalar", to_string(o.scalar)).add("ledger", o.ledger).add("dt_fraction", o.dt_fraction);
+  parameters.add("quick", o.quick).add("strain_end", o.strain_end).add("inertial_number_target", o.inertial_number);
+
+  Json summary;
+  summary.add("particles", long(particles)).add("particles_generated", prep.generated);
+  summary.add("floating_removed", prep.removed).add("contacts_bonded_initial", long(prep.bonded));
+  summary.add("porosity", prep.porosity).add("mean_radius_m", prep.mean_radius);
+  summary.add("sample_width_m", Sand::width).add("sample_height_m", Sand::height);
+  summary.add("peak_deviatoric_stress_mpa", sh.rows[peak].deviatoric_stress_mpa);
+  summary.add("axial_strain_at_peak", sh.rows[peak].axial_strain);
+  summary.add("deviatoric_stress_final_mpa", last.deviatoric_stress_mpa);
+  summary.add("volumetric_strain_final", last.volumetric_strain);
+  summary.add("microcracks_final", last.microcracks).add("microcracks_by_mode", by_mode);
+  summary.add("microcracks_at_strain_percent", at_strain);
+  summary.add("inertial_number_max", sh.inertial_number_max);
+  summary.add("energy_residual_relative", e.boundary > 0 ? std::abs(e.residual()) / e.boundary : 0.0);
+  summary.add("energies_final_j", energies);
+  summary.add("bond_strength_min_n", sh.bond_strength_min).add("bond_strength_max_n", sh.bond_strength_max);
+  summary.add("steps", (unsigned long long)sh.steps).add("steps_preparation", (unsigned long long)prep.steps);
+  summary.add("dt_s", prep.dt).add("strain_rate_per_s", sh.strain_rate).add("platen_speed_m_per_s", sh.platen_speed);
+  summary.add("confinement_converged", prep.confined).add("confinement_unbalanced_ratio", prep.unbalanced_ratio);
+  summary.add("confinement_stress_error", prep.stress_error);
+  summary.add("wall_seconds", wall_seconds).add("preparation_seconds", prep.seconds);
+  summary.add("shearing_seconds", sh.seconds);
+  const double particle_steps = particles * double(std::max<std::uint64_t>(sh.steps, 1));
+  summary.add("shearing_cpu_seconds", sh.cpu_seconds);
+  summary.add("ns_per_particle_step", sh.seconds * 1e9 / particle_steps);
+  summary.add("ns_per_particle_step_cpu", sh.cpu_seconds * 1e9 / particle_steps);
+  summary.add("peak_rss_mb", peak_rss_mb());
+  summary.add("grading", grading).add("parameters", parameters);
+  summary.write(o.out + "/summary.json");
+  progress.note("done in " + std::to_string(int(wall_seconds)) + " s: peak " +
+                std::to_string(sh.rows[peak].deviatoric_stress_mpa) + " MPa at " +
+                std::to_string(100 * sh.rows[peak].axial_strain) + " %, " + std::to_string(last.microcracks) +
+                " microcracks; outputs in " + o.out);
+  return 0;
+}
+
+template <template <class> class Law, class T>
+int with_ledger(const Options& o) {
+  if (o.ledger) return run<Law<T>, mc::EnergyLedger<double>>(o);
+  return run<Law<T>, mc::NullLedger>(o);
+}
+
+template <class T>
+int with_scalar(const Options& o) {
+  switch (o.rolling) {
+    case RollingLaw::none:
+      return with_ledger<NoRollingBond, T>(o);
+    case RollingLaw::plastic:
+      return with_ledger<PlasticRollingBond, T>(o);
+    case RollingLaw::simplified:
+      return with_ledger<mc::BondedContact, T>(o);
+    case RollingLaw::nonlinear:
+      return with_ledger<mc::BondedNonlinearContact, T>(o);
+  }
+  return 2;
+}
+
+}  // namespace
+}  // namespace biaxial
+
+int main(int argc, char** argv) {
+  biaxial::Options o;
+  try {
+    o = biaxial::parse_options(argc, argv);
+  } catch (const biaxial::usage_error& e) {
+    std::fprintf(stderr, "biaxial: %s\n%s", e.what(), biaxial::usage_text());
+    return 2;
+  }
+  if (o.help) {
+    std::fputs(biaxial::usage_text(), stdout);
+    return 0;
+  }
+  try {
+    return o.scalar == biaxial::Scalar::float32 ? biaxial::with_scalar<float>(o) : biaxial::with_scalar<double>(o);
+  } catch (const microcontact::invalid_parameter& e) {
+    std::fprintf(stderr, "biaxial: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "biaxial: error: %s\n", e.what());
+    return 1;
+  }
+}

@@ -1,0 +1,177 @@
+/// @brief Stage 5 of the paper's section 2.4: platens at a constant strain rate, side walls holding the
+/// confining pressure, with the table rows and the snapshots for the pictures (docs/biaxial.md).
+#pragma once
+
+#include <sys/resource.h>
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <type_traits>
+#include <vector>
+
+#include "dem2d/world.hpp"
+#include "options.hpp"
+#include "pictures.hpp"
+#include "progress.hpp"
+#include "report.hpp"
+#include "sample_box.hpp"
+
+namespace biaxial {
+
+struct Shearing {
+  std::vector<Row> rows;
+  std::vector<std::array<std::uint64_t, microcontact::failure_mode_count>> cracks_by_mode;  ///< per row
+  std::vector<Snapshot> snapshots;  ///< at `snapshot_strains` that the run reached
+  double strain_rate = 0;           ///< 1/s
+  double platen_speed = 0;          ///< m/s, each platen
+  double inertial_number_max = 0;   ///< I = eps_dot d_mean sqrt(rho / p), over the output rows
+  std::uint64_t steps = 0;
+  double seconds = 0;
+  double cpu_seconds = 0;  ///< user + system time of the process over the stage (the machine may be shared)
+  double bond_strength_min = 0, bond_strength_max = 0;  ///< R_nb handed to the laws, N
+  dem2d::Energy energy;                                 ///< at the end
+};
+
+/// User + system CPU time of this process so far, s.
+inline double cpu_seconds() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return double(u.ru_utime.tv_sec + u.ru_stime.tv_sec) + 1e-6 * double(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+
+inline const std::vector<double>& snapshot_strains() {
+  static const std::vector<double> s{0.01, 0.04, 0.09, 0.15};  // the paper's Figs. 14-15
+  return s;
+}
+
+namespace detail {
+/// The walls at a step: to carry a microcrack from where it broke to where its material is now.
+struct BoxAt {
+  std::uint64_t step;
+  double left, right, bottom, top;
+};
+
+/// A microcrack's place is recorded when its bond breaks; the pictures show it where the sample's
+/// homogeneous (affine) deformation has carried it since, so that it stays inside the moving walls.
+template <class World>
+Snapshot snapshot(const World& world, double strain, const std::vector<BoxAt>& boxes) {
+  Snapshot s;
+  s.strain = strain;
+  const auto& w = world.walls();
+  s.left = double(w[left].point.x()), s.right = double(w[right].point.x());
+  s.bottom = double(w[bottom].point.y()), s.top = double(w[top].point.y());
+  const auto& p = world.particles();
+  s.disks.reserve(p.size());
+  for (std::size_t i = 0; i < p.size(); ++i) s.disks.push_back({double(p.x[i]), double(p.y[i]), double(p.radius[i])});
+  for (const auto& c : world.pair_contacts()) {
+    const double fn = double(std::decay_t<decltype(world.pair_law())>::normal_force(c.state));
+    if (fn != 0) s.forces.push_back({double(p.x[c.i]), double(p.y[c.i]), double(p.x[c.j]), double(p.y[c.j]), fn});
+  }
+  for (const auto& c : world.microcracks()) {
+    auto then = std::upper_bound(boxes.begin(), boxes.end(), c.step,
+                                 [](std::uint64_t step, const BoxAt& b) { return step < b.step; });
+    if (then != boxes.begin()) --then;
+    const double x = s.left + (double(c.x) - then->left) / (then->right - then->left) * (s.right - s.left);
+    const double y = s.bottom + (double(c.y) - then->bottom) / (then->top - then->bottom) * (s.top - s.bottom);
+    s.cracks.push_back({x, y, c.mode});
+  }
+  return s;
+}
+}  // namespace detail
+
+/// Shears the prepared sample to `o.strain_end`. The strain rate is chosen so that the inertial
+/// number would reach `o.inertial_number` only if the mean stress fell to half the confining
+/// pressure: eps_dot = I / (d_mean sqrt(2 rho / sigma_c)) (under compression the mean stress stays
+/// near or above sigma_c, but dips below it for a moment when many bonds break at once). `strength(eps)`
+/// gives R_nb at the axial strain eps, evaluated once per step. Energies count from here.
+template <class World, class Strength>
+Shearing shear(World& world, const Options& o, double d_mean, double density, Strength strength, Progress& progress) {
+  using T = typename World::Scalar;
+  const auto start = std::chrono::steady_clock::now();
+  const double cpu_start = cpu_seconds();
+  Shearing out;
+  const double sigma_c = o.confining_mpa * 1e6;
+  out.strain_rate = o.inertial_number / (d_mean * std::sqrt(2 * density / sigma_c));
+  const BoxState box0 = measure_box(world);
+  const double h0 = box0.height, a0 = box0.width * box0.height;
+  out.platen_speed = 0.5 * out.strain_rate * h0;
+  auto& w = world.walls();
+  w[bottom].servo.active = w[top].servo.active = false;
+  w[bottom].velocity = dem2d::Vector2<T>(T(0), T(out.platen_speed));
+  w[top].velocity = dem2d::Vector2<T>(T(0), T(-out.platen_speed));
+  for (std::size_t s : {std::size_t(left), std::size_t(right)}) {
+    w[s].servo.target_stress = T(sigma_c);
+    w[s].servo.max_speed = T(20 * out.strain_rate * box0.width);
+  }
+  world.reset_energy();
+
+  const double row_every = std::min(0.001, o.strain_end / 100);
+  const double dt = double(world.settings().time_step);
+  const std::uint64_t expected = std::uint64_t(o.strain_end / out.strain_rate / dt) + 1;
+  out.rows.reserve(std::size_t(o.strain_end / row_every) + 8);
+  out.cracks_by_mode.reserve(out.rows.capacity());
+  std::vector<detail::BoxAt> boxes;
+  boxes.reserve(out.rows.capacity());
+  std::size_t next_snapshot = 0;
+  double next_row = 0;
+  out.bond_strength_min = 1e300, out.bond_strength_max = 0;
+  progress.stage("shearing");
+  const auto row = [&](double strain) {
+    const BoxState b = measure_box(world);
+    const dem2d::Energy e = world.energy();
+    Row r;
+    r.axial_strain = strain;
+    r.deviatoric_stress_mpa = b.deviatoric() * 1e-6;
+    r.volumetric_strain = 1 - b.width * b.height / a0;
+    long cracks = 0;
+    for (auto n : world.failures()) cracks += long(n);
+    r.microcracks = cracks;
+    r.e_boundary = e.boundary;
+    r.e_strain = e.strain;
+    r.e_friction = e.slip;
+    r.e_rolling = e.rolling;
+    r.e_kinetic = e.kinetic;
+    r.e_bond = e.bond_total();
+    r.e_damping = e.damping();
+    r.e_residual = e.residual();
+    out.rows.push_back(r);
+    boxes.push_back({world.steps(), double(w[left].point.x()), double(w[right].point.x()), double(w[bottom].point.y()),
+                     double(w[top].point.y())});
+    out.cracks_by_mode.push_back(world.failures());
+    if (b.mean_stress() > 0)
+      out.inertial_number_max =
+          std::max(out.inertial_number_max, out.strain_rate * d_mean * std::sqrt(density / b.mean_stress()));
+    out.energy = e;
+  };
+  double strain = 0;
+  for (;;) {
+    strain = 1 - double(w[top].point.y() - w[bottom].point.y()) / h0;
+    if (strain >= next_row - 1e-12) {
+      row(strain);
+      next_row += row_every;
+    }
+    const auto& targets = snapshot_strains();
+    if (next_snapshot < targets.size() && targets[next_snapshot] <= o.strain_end + 1e-12 &&
+        strain >= targets[next_snapshot] - 1e-9) {
+      out.snapshots.push_back(detail::snapshot(world, strain, boxes));
+      ++next_snapshot;
+    }
+    if (strain >= o.strain_end - 1e-12) break;
+    const T rnb = strength(T(strain));
+    out.bond_strength_min = std::min(out.bond_strength_min, double(rnb));
+    out.bond_strength_max = std::max(out.bond_strength_max, double(rnb));
+    world.set_bond_strength(rnb);
+    world.step();
+    ++out.steps;
+    progress.update(double(out.steps) / double(expected), out.steps, strain);
+  }
+  if (out.rows.back().axial_strain < strain) row(strain);
+  out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  out.cpu_seconds = cpu_seconds() - cpu_start;
+  return out;
+}
+
+}  // namespace biaxial
