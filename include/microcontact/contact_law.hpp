@@ -5,6 +5,7 @@
 #include <type_traits>
 
 #include "microcontact/damping.hpp"
+#include "microcontact/elastic_plastic.hpp"
 #include "microcontact/failure.hpp"
 #include "microcontact/increment.hpp"
 #include "microcontact/ledger.hpp"
@@ -103,7 +104,7 @@ class ContactLaw {
                             Ledger& ledger) const noexcept {
     const T strength = step.bond_strength;
     const T fn = normal_.force(in.overlap, NormalPart::bonded);
-    const T fn_positive = std::max(fn, T(0));
+    const T fn_positive = detail::positive_part(fn);
     T fs;
     T slip = T(0);
     if constexpr (TangentialPart::bonded) {

@@ -2,8 +2,16 @@
 #pragma once
 
 #include <algorithm>
+#include <cmath>
 
 namespace microcontact::detail {
+
+/// max(x, 0), exact for finite x, written without a comparison: g++ 12 compiles max(x, T(0)) to a
+/// branch, which mispredicts on a batch that mixes signs (tension and compression, slip and stick).
+template <class T>
+T positive_part(T x) noexcept {
+  return T(0.5) * (x + std::abs(x));
+}
 
 /// Return-map of an incremental spring: `trial` = old + stiffness * increment is
 /// clamped to [-limit, limit]. Returns the new force and adds to `dissipated` the
@@ -14,7 +22,7 @@ template <class T>
 T elastic_plastic(T old, T trial, T limit, T inverse_stiffness, T& dissipated) noexcept {
   const T clamped = std::clamp(trial, -limit, limit);
   const T plastic = (trial - clamped) * inverse_stiffness;
-  dissipated = std::max(T(0), T(0.5) * (old + clamped) * plastic);
+  dissipated = positive_part(T(0.5) * (old + clamped) * plastic);
   return clamped;
 }
 

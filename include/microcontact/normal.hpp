@@ -1,8 +1,7 @@
 /// @brief Normal parts: linear (no tension) and bonded linear, Eq. 1 (docs/laws/normal.md).
 #pragma once
 
-#include <algorithm>
-
+#include "microcontact/elastic_plastic.hpp"
 #include "microcontact/error.hpp"
 #include "microcontact/parameters.hpp"
 
@@ -25,7 +24,7 @@ class LinearNormal {
   /// Eq. 1. Tension is carried only while a bond of a bonded normal part is intact.
   T force(T overlap, bool tension_allowed) const noexcept {
     const T f = kn_ * overlap;
-    return tension_allowed ? f : std::max(f, T(0));
+    return tension_allowed ? f : detail::positive_part(f);
   }
   static constexpr bool breaks(T, T) noexcept { return false; }
   T energy(const State& s) const noexcept { return T(0.5) * s.fn * s.fn * inverse_kn_; }
