@@ -5,18 +5,30 @@
 
 #include "packing.hpp"
 
-// Counts every allocation of the test program, to check that the time loop makes none.
+// Counts every allocation of the test program, to check that the time loop makes none. All the
+// unaligned forms are replaced together (malloc and free underneath), so sanitizers see matching pairs.
 namespace {
 std::atomic<long> allocations{0};
-}
-
-void* operator new(std::size_t size) {
+void* allocate(std::size_t size) noexcept {
   ++allocations;
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
+  return std::malloc(size == 0 ? 1 : size);
+}
+void* allocate_or_throw(std::size_t size) {
+  if (void* p = allocate(size)) return p;
   throw std::bad_alloc();
 }
+}  // namespace
+
+void* operator new(std::size_t size) { return allocate_or_throw(size); }
+void* operator new[](std::size_t size) { return allocate_or_throw(size); }
+void* operator new(std::size_t size, const std::nothrow_t&) noexcept { return allocate(size); }
+void* operator new[](std::size_t size, const std::nothrow_t&) noexcept { return allocate(size); }
 void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
 void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+void operator delete(void* p, const std::nothrow_t&) noexcept { std::free(p); }
+void operator delete[](void* p, const std::nothrow_t&) noexcept { std::free(p); }
 
 TEST_CASE("The time loop allocates nothing once its buffers have grown", "[performance]") {
   using Law = microcontact::BondedContactd;
