@@ -1,11 +1,14 @@
 // The stability numbers of docs/stability.md: the largest stable step of bonded pairs by bisection,
 // as a ratio to microcontact::critical_time_step, and the energy drift of long undamped runs in
-// double and float. No timing here (that is the benchmarks' job). Writes stable_step.csv,
+// double and float. No timing here (that is the benchmarks' job). Writes stable_step.csv, stable_step_summary.csv,
 // drift.csv and drift.svg.
 //   stability_sweep OUTDIR [max_steps]
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "output_file.hpp"
@@ -33,15 +36,22 @@ int main(int argc, char** argv) {
   std::fprintf(csv,
                "mode,kn_over_ks,width_over_r,radius_ratio,helper_s,exact_s,bisected_s,bisected_over_helper,"
                "bisected_over_exact\n");
+  std::map<std::string, std::pair<double, double>> range;  // mode -> min, max of bisected / helper
   for (const auto& scene : stability::stable_step_grid()) {
     const double helper = scene.helper_step();
     const double bisected =
         stability::largest_stable_step([&](double dt) { return scene.stepper(dt); }, helper, 100000);
+    auto& r = range.try_emplace(stability::to_string(scene.mode), INFINITY, 0.0).first->second;
+    r = {std::min(r.first, bisected / helper), std::max(r.second, bisected / helper)};
     std::fprintf(csv, "%s,%g,%g,%g,%.6e,%.6e,%.6e,%.5f,%.5f\n", stability::to_string(scene.mode),
                  scene.params.kn / scene.params.ks, scene.params.width / scene.radius_b,
                  scene.radius_b / scene.radius_a, helper, scene.exact_limit(), bisected, bisected / helper,
                  bisected / scene.exact_limit());
   }
+  std::fclose(csv);
+  csv = tradeoffs::open_for_writing(dir + "/stable_step_summary.csv");
+  std::fprintf(csv, "mode,min_bisected_over_helper,max_bisected_over_helper\n");
+  for (const auto& [mode, r] : range) std::fprintf(csv, "%s,%.4f,%.4f\n", mode.c_str(), r.first, r.second);
   std::fclose(csv);
 
   std::vector<long> at;

@@ -4,6 +4,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
+#include "dem2d/dem2d.hpp"
 #include "pair_scenes.hpp"
 
 using stability::Impact;
@@ -66,5 +67,31 @@ TEST_CASE("Impact, damped without the no-tension clamp: e = exp(-pi zeta / sqrt(
     const double order = std::log2(impact_errors(impact, 0.1).restitution / impact_errors(impact, 0.05).restitution);
     CHECK(order > 0.7);
     CHECK(order < 1.5);
+  }
+}
+
+TEST_CASE("Impact: the reference integrator dem2d and the pair stepper run the same centred-difference scheme",
+          "[impact][dem2d]") {
+  // Both take the contact increments of step t from the mid-step velocities and apply F(t) in a
+  // full kick; started from the same state, the two disks' motions agree to rounding.
+  for (double zeta : {0.0, 0.1}) {
+    Impact<double> impact;
+    impact.zeta = zeta;
+    const double dt = 0.1 * impact.helper_step(), phase = 0.3;
+    const auto mine = impact.run(dt, phase);
+
+    dem2d::Settings<double> settings;
+    settings.local_damping = 0.0;
+    settings.time_step = dt;
+    dem2d::World<Impact<double>::Law> world(impact.law(), dem2d::FrictionlessWall<double>{}, settings);
+    const double gap = phase * impact.speed * dt;
+    world.add_disk(-impact.radius - 0.5 * gap, 0.0, impact.radius, impact.density);
+    world.add_disk(impact.radius + 0.5 * gap, 0.0, impact.radius, impact.density);
+    world.particles().vx[0] = 0.5 * impact.speed;
+    world.particles().vx[1] = -0.5 * impact.speed;
+    world.run(std::size_t(mine.steps));
+    const double e = (world.particles().vx[1] - world.particles().vx[0]) / impact.speed;
+    INFO("zeta = " << zeta);
+    CHECK_THAT(e, Catch::Matchers::WithinRel(mine.restitution, 1e-9));
   }
 }
