@@ -222,6 +222,7 @@ class World {
   ContactList<PairState> pairs_;
   ContactList<WallState> wall_contacts_;
   std::vector<T> x0_, y0_;               ///< positions at the last rebuild
+  T max_shift_ = T(0);                   ///< largest displacement of a disk since then, m
   std::vector<Vector2<T>> wall_point0_;  ///< wall positions at the last rebuild
   T skin_ = T(0);
   bool dirty_ = true;
@@ -257,6 +258,7 @@ void World<P, W, L>::rebuild() {
   wall_contacts_.merge(wall_candidates_, [](const WallState& s) { return W::bonded(s); });
   x0_ = particles_.x;
   y0_ = particles_.y;
+  max_shift_ = T(0);
   wall_point0_.resize(walls_.size());
   for (std::size_t w = 0; w < walls_.size(); ++w) wall_point0_[w] = walls_[w].point;
   dirty_ = false;
@@ -362,23 +364,21 @@ void World<P, W, L>::move_particles(T dt) {
   const T alpha = settings_.local_damping;
   const T gx = settings_.gravity.x(), gy = settings_.gravity.y();
   // Cundall's local damping: F -= alpha |F| sign(v) per component, with v the known half-step velocity.
-  const auto damped = [alpha](T f, T v) { return f - alpha * std::abs(f) * T((v > T(0)) - (v < T(0))); };
+  const auto damping = [alpha](T f, T v) { return alpha * std::abs(f) * T((v > T(0)) - (v < T(0))); };
   double local = 0, gravity = 0, correction = 0, dashpot = 0;
+  T shift2 = T(0);
   for (std::size_t i = 0; i < p.size(); ++i) {
-    const T m = p.mass[i];
+    const T m = p.mass[i], dt_m = dt / m, dt_i = dt / p.inertia[i];
     const T cx = p.fx[i], cy = p.fy[i], ct = p.torque[i];  // contact force and torque
-    p.fx[i] = cx + m * gx;
-    p.fy[i] = cy + m * gy;
-    const T vx = p.vx[i] + damped(p.fx[i], p.vx[i]) * dt / m;
-    const T vy = p.vy[i] + damped(p.fy[i], p.vy[i]) * dt / p.mass[i];
-    const T w = p.spin[i] + damped(ct, p.spin[i]) * dt / p.inertia[i];
+    const T fx = cx + m * gx, fy = cy + m * gy;
+    const T ux = p.vx[i], uy = p.vy[i], u = p.spin[i];  // v(t - dt/2)
+    const T lx = damping(fx, ux), ly = damping(fy, uy), lt = damping(ct, u);
+    const T vx = ux + (fx - lx) * dt_m, vy = uy + (fy - ly) * dt_m, w = u + (ct - lt) * dt_i;
     if constexpr (L::enabled) {
       // Tallies at the full-step velocity (v(t - dt/2) + v(t + dt/2)) / 2: the one that makes
       // the kinetic-energy change of a step exact (docs/integrator.md).
-      const T ax = T(0.5) * (p.vx[i] + vx), ay = T(0.5) * (p.vy[i] + vy), aw = T(0.5) * (p.spin[i] + w);
-      local += double((p.fx[i] - damped(p.fx[i], p.vx[i])) * ax + (p.fy[i] - damped(p.fy[i], p.vy[i])) * ay +
-                      (ct - damped(ct, p.spin[i])) * aw) *
-               double(dt);
+      const T ax = T(0.5) * (ux + vx), ay = T(0.5) * (uy + vy), aw = T(0.5) * (u + w);
+      local += double(lx * ax + ly * ay + lt * aw) * double(dt);
       gravity += double(m * (gx * ax + gy * ay)) * double(dt);
       // Leapfrog-consistent kinetic energy: 1/2 m v(t + dt/2)^2 - dt/2 F_spring(t) . v(t + dt/2).
       correction -= 0.5 * double(dt) * double(cx * vx + cy * vy + ct * w);
@@ -386,15 +386,20 @@ void World<P, W, L>::move_particles(T dt) {
         // The laws tally the dashpots at v(t - dt/2); the disks feel them at the full-step velocity.
         const T ex = dashpot_fx_[i], ey = dashpot_fy_[i], et = dashpot_torque_[i];
         correction += 0.5 * double(dt) * double(ex * vx + ey * vy + et * w);
-        dashpot -= 0.5 * double(dt) * double(ex * (vx - p.vx[i]) + ey * (vy - p.vy[i]) + et * (w - p.spin[i]));
+        dashpot -= 0.5 * double(dt) * double(ex * (vx - ux) + ey * (vy - uy) + et * (w - u));
       }
     }
+    p.fx[i] = fx;
+    p.fy[i] = fy;
     p.vx[i] = vx;
     p.vy[i] = vy;
     p.spin[i] = w;
     p.x[i] += vx * dt;
     p.y[i] += vy * dt;
+    const T sx = p.x[i] - x0_[i], sy = p.y[i] - y0_[i];
+    shift2 = std::max(shift2, sx * sx + sy * sy);
   }
+  max_shift_ = std::sqrt(shift2);
   if constexpr (L::enabled) {
     local_work_ += local;
     dashpot_work_ += dashpot;
@@ -410,15 +415,10 @@ void World<P, W, L>::step() {
   context_.dt = dt;
   if (!tallies_started_) reset_energy();
   if (!dirty_) {
-    T shift2 = T(0), wall_shift = T(0);
-    for (std::size_t i = 0; i < particles_.size(); ++i) {
-      const T dx = particles_.x[i] - x0_[i], dy = particles_.y[i] - y0_[i];
-      shift2 = std::max(shift2, dx * dx + dy * dy);
-    }
+    T wall_shift = T(0);
     for (std::size_t w = 0; w < walls_.size(); ++w)
       wall_shift = std::max(wall_shift, std::abs((walls_[w].point - wall_point0_[w]).dot(walls_[w].normal)));
-    const T shift = std::sqrt(shift2);
-    dirty_ = T(2) * shift > skin_ || shift + wall_shift > skin_;
+    dirty_ = T(2) * max_shift_ > skin_ || max_shift_ + wall_shift > skin_;
   }
   if (dirty_) rebuild();
   std::fill(particles_.fx.begin(), particles_.fx.end(), T(0));
