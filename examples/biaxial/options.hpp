@@ -4,8 +4,10 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
+#include <initializer_list>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace biaxial {
@@ -34,7 +36,7 @@ struct Options {
   double dt_fraction = 0.2;       ///< time step / smallest critical step of one contact
   double width = 0;               ///< contact width B, m; 0 = beta x mean radius
   double beta = 1.0;              ///< B = beta r_mean
-  double inertial_number = 1e-3;  ///< target I at the confining pressure: sets the strain rate
+  double inertial_number = 1e-3;  ///< I reached if the mean stress fell to half the confinement: sets the rate
   double local_damping = 0.7;     ///< Cundall's local damping coefficient
   double confining_mpa = 0.2;
   double porosity = 0.16;  ///< porosity the nominal disk sizes are scaled to (2D)

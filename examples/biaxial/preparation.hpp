@@ -105,9 +105,10 @@ Preparation prepare(World& world, const Options& o, const std::vector<double>& d
   prep.coefficients = grading_coefficients(d);
   prep.d10 = passing_diameter(d, 0.1), prep.d30 = passing_diameter(d, 0.3), prep.d60 = passing_diameter(d, 0.6);
   prep.grading = Grading::fit(Sand::uniformity, Sand::curvature);
+  const double scale = prep.d60 / prep.grading.diameter_at(0.6);  // the curve at the sample's size
+  prep.grading.d_min *= scale;
+  prep.grading.d_max *= scale;
   const double d_low = *std::min_element(d.begin(), d.end());
-  prep.grading.d_max *= d_low / prep.grading.d_min;  // the stratified sample starts at d_min
-  prep.grading.d_min = d_low;
   prep.generated = int(d.size());
   const double placed_fraction = 0.45;
   const double shrink = std::sqrt(placed_fraction / (1 - o.porosity));
