@@ -3,6 +3,7 @@
 #pragma once
 
 #include <algorithm>
+#include <cmath>
 
 #include "microcontact/damping.hpp"
 #include "microcontact/increment.hpp"
@@ -12,8 +13,9 @@
 namespace microcontact::bench {
 
 /// What a host would write without the library: the same state {fn, fs}, the same inputs and
-/// outputs and the same arithmetic as ContactLaw<T, LinearNormal, CoulombTangential>, and the
-/// few members of the ContactLaw interface that the benchmark calls.
+/// outputs and the same arithmetic as ContactLaw<T, LinearNormal, CoulombTangential> (the positive
+/// part as (x + |x|) / 2, as in detail::positive_part), and the few members of the ContactLaw
+/// interface that the benchmark calls.
 template <class T>
 class HandwrittenMinimal {
  public:
@@ -33,7 +35,8 @@ class HandwrittenMinimal {
 
   template <class Ledger>
   Response<T> update(State& s, const Increment<T>& in, const StepContext<T>&, Ledger&) const noexcept {
-    const T fn = std::max(kn_ * in.overlap, T(0));                    // Eq. 1, no tension
+    const T f = kn_ * in.overlap;
+    const T fn = T(0.5) * (f + std::abs(f));                          // Eq. 1, no tension
     const T limit = mu_ * fn;                                         // Coulomb
     const T fs = std::clamp(s.fs + ks_ * in.d_shear, -limit, limit);  // Eq. 2, return map
     s.fn = fn;
