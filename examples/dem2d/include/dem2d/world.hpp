@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <type_traits>
 #include <vector>
 
 #include "dem2d/cell_list.hpp"
@@ -64,9 +65,13 @@ class World {
 
   // --- scene -----------------------------------------------------------------------------------------------
 
+  /// The disks. Velocities and spins may be set freely between steps; after moving disks by hand
+  /// (positions), call refresh_neighbours().
   Particles<T>& particles() noexcept { return particles_; }
   const Particles<T>& particles() const noexcept { return particles_; }
-  /// Adds a disk at rest (mass from `density` and the thickness); returns its index.
+  /// Rebuilds the neighbour lists at the next step.
+  void refresh_neighbours() noexcept { dirty_ = true; }
+  /// Adds a disk at rest (mass from `density` and Settings::thickness, read now); returns its index.
   std::size_t add_disk(T x, T y, T radius, T density) {
     dirty_ = true;
     return particles_.add(x, y, radius, density, settings_.thickness);
@@ -243,10 +248,9 @@ class World {
 template <class P, class W, class L>
 void World<P, W, L>::rebuild() {
   const std::size_t n = particles_.size();
-  if (n > 0 && skin_ <= T(0)) {
+  if (n > 0)
     skin_ = settings_.skin > T(0) ? settings_.skin
                                   : T(0.5) * *std::min_element(particles_.radius.begin(), particles_.radius.end());
-  }
   cells_.build(particles_, skin_, candidates_);
   pairs_.merge(candidates_, [](const PairState& s) { return P::bonded(s); });
   wall_candidates_.clear();
