@@ -4,14 +4,15 @@
 # the ratios of the targets, all from the one run.
 #   bench/run_contact_bench.sh [BUILD_DIR] [extra Google Benchmark options]
 # Environment: BENCH_CPU (the core to pin to with taskset, default 1; empty: no pinning),
-# BENCH_REPETITIONS (default 10), BENCH_MIN_TIME (seconds per repetition, default 0.1).
+# BENCH_REPETITIONS (default 20), BENCH_MIN_TIME (seconds per repetition, default 0.05): many short
+# repetitions give steadier medians than a few long ones on a busy machine.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${1:-${TMPDIR:-/tmp}/microcontact-bench}
 shift $(($# > 0 ? 1 : 0))
 cpu=${BENCH_CPU-1}
-repetitions=${BENCH_REPETITIONS:-10}
-min_time=${BENCH_MIN_TIME:-0.1}
+repetitions=${BENCH_REPETITIONS:-20}
+min_time=${BENCH_MIN_TIME:-0.05}
 
 cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release \
   -DMICROCONTACT_BUILD_TESTS=OFF -DMICROCONTACT_BUILD_EXAMPLES=OFF >/dev/null
