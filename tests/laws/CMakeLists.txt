@@ -1,5 +1,4 @@
 add_executable(microcontact_law_tests
-  test_main.cpp
   test_normal.cpp
   test_tangential.cpp
   test_rolling_plastic.cpp
@@ -15,13 +14,13 @@ add_executable(microcontact_law_tests
   test_kinematics.cpp
   test_time_step.cpp
 )
-target_link_libraries(microcontact_law_tests PRIVATE microcontact::microcontact microcontact_strict Catch2::Catch2)
+target_link_libraries(microcontact_law_tests PRIVATE microcontact::microcontact microcontact_strict Catch2::Catch2WithMain)
 catch_discover_tests(microcontact_law_tests PROPERTIES FAIL_REGULAR_EXPRESSION "No tests ran")
 
 # The -ffast-math pitfall (docs/laws/bond_strength.md): its own executable, since one program must
 # not compile the same inline functions with different floating-point flags.
-add_executable(microcontact_law_fast_math_tests test_main.cpp test_fast_math.cpp)
+add_executable(microcontact_law_fast_math_tests test_fast_math.cpp)
 set_source_files_properties(test_fast_math.cpp PROPERTIES COMPILE_OPTIONS -ffast-math)
 target_link_libraries(microcontact_law_fast_math_tests
-  PRIVATE microcontact::microcontact microcontact_strict Catch2::Catch2)
+  PRIVATE microcontact::microcontact microcontact_strict Catch2::Catch2WithMain)
 catch_discover_tests(microcontact_law_fast_math_tests PROPERTIES FAIL_REGULAR_EXPRESSION "No tests ran")
