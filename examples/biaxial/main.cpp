@@ -138,9 +138,12 @@ int run(const Options& o) {
   progress.note("prepared: " + std::to_string(world.particles().size()) + " disks, " + std::to_string(prep.bonded) +
                 " bonds, porosity " + std::to_string(prep.porosity) +
                 (prep.confined ? "" : " (confinement not converged)"));
+  // Shearing's own step, when --prepare-dt-fraction set another for the preparation (same critical step).
+  const double shearing_dt = prep.dt * (o.dt_fraction / o.preparation_dt_fraction());
+  if (o.prepare_dt_fraction > 0) world.settings().time_step = T(shearing_dt);
   const double initial_energy = world.energy().strain + world.energy().kinetic;
 
-  const mc::Eq12Strength<T> eq12;
+  const auto eq12 = o.eq12 == Eq12Form::cancelled ? mc::Eq12Strength<T>::cancelled() : mc::Eq12Strength<T>();
   const mc::ConstantStrength<T> constant{T(linear_bond_strength)};
   const bool nonlinear = o.model == Model::nonlinear;
   const auto strength = [&](T strain) { return nonlinear ? eq12(strain) : constant(strain); };
@@ -192,7 +195,11 @@ int run(const Options& o) {
   parameters.add("model", to_string(o.model)).add("rolling", to_string(o.rolling));
   parameters.add("kn_n_per_m", double(p.kn)).add("ks_n_per_m", double(p.ks)).add("eta", o.eta).add("mu", o.mu);
   parameters.add("r_tb_n", double(p.shear_strength));
-  parameters.add("r_nb", nonlinear ? "Eq. 12 at the axial strain, clamped to [0, 20820] N" : "10000 N");
+  parameters.add("r_nb", !nonlinear ? "10000 N"
+                         : o.eq12 == Eq12Form::cancelled
+                             ? "Eq. 12 cancelled at the axial strain, clamped to [0, 2 R_nb(0)]"
+                             : "Eq. 12 at the axial strain, clamped to [0, 20820] N");
+  parameters.add("eq12", to_string(o.eq12)).add("prepare_dt_fraction", o.preparation_dt_fraction());
   parameters.add("width_b_m", double(p.width)).add("beta", o.width > 0 ? double(p.width) / (0.5 * mean_d) : o.beta);
   parameters.add("density_kg_per_m3", Sand::density).add("thickness_m", 1.0);
   parameters.add("confining_mpa", o.confining_mpa).add("local_damping", o.local_damping);
@@ -216,7 +223,10 @@ int run(const Options& o) {
   summary.add("energies_final_j", energies);
   summary.add("bond_strength_min_n", sh.bond_strength_min).add("bond_strength_max_n", sh.bond_strength_max);
   summary.add("steps", (unsigned long long)sh.steps).add("steps_preparation", (unsigned long long)prep.steps);
-  summary.add("dt_s", prep.dt).add("strain_rate_per_s", sh.strain_rate).add("platen_speed_m_per_s", sh.platen_speed);
+  summary.add("dt_s", shearing_dt)
+      .add("dt_preparation_s", prep.dt)
+      .add("strain_rate_per_s", sh.strain_rate)
+      .add("platen_speed_m_per_s", sh.platen_speed);
   summary.add("confinement_converged", prep.confined).add("confinement_unbalanced_ratio", prep.unbalanced_ratio);
   summary.add("confinement_stress_error", prep.stress_error);
   summary.add("wall_seconds", wall_seconds).add("preparation_seconds", prep.seconds);

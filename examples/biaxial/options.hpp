@@ -20,6 +20,7 @@ struct usage_error : std::runtime_error {
 enum class Model { nonlinear, linear };
 enum class RollingLaw { none, plastic, simplified, nonlinear };
 enum class Scalar { float64, float32 };
+enum class Eq12Form { printed, cancelled };
 
 struct Options {
   Model model = Model::nonlinear;  ///< nonlinear: R_nb from Eq. 12 at the axial strain; linear: 10 kN
@@ -33,20 +34,25 @@ struct Options {
   bool quick = false;
   Scalar scalar = Scalar::float64;
   bool ledger = true;
-  double dt_fraction = 0.2;       ///< time step / smallest critical step of one contact
-  double width = 0;               ///< contact width B, m; 0 = beta x mean radius
-  double beta = 1.0;              ///< B = beta r_mean
-  double inertial_number = 1e-3;  ///< I reached if the mean stress fell to half the confinement: sets the rate
-  double local_damping = 0.7;     ///< Cundall's local damping coefficient
+  double dt_fraction = 0.2;           ///< time step / smallest critical step of one contact
+  double prepare_dt_fraction = 0;     ///< the same for generation and confinement; 0 = dt_fraction
+  Eq12Form eq12 = Eq12Form::printed;  ///< Eq. 12 as printed, or with its pole-zero pairs cancelled
+  double width = 0;                   ///< contact width B, m; 0 = beta x mean radius
+  double beta = 1.0;                  ///< B = beta r_mean
+  double inertial_number = 1e-3;      ///< I reached if the mean stress fell to half the confinement: sets the rate
+  double local_damping = 0.7;         ///< Cundall's local damping coefficient
   double confining_mpa = 0.2;
   double porosity = 0.16;  ///< porosity the nominal disk sizes are scaled to (2D)
   bool help = false;
+
+  double preparation_dt_fraction() const { return prepare_dt_fraction > 0 ? prepare_dt_fraction : dt_fraction; }
 };
 
 inline const char* usage_text() {
   return "usage: biaxial [--model nonlinear|linear] [--eta X] [--mu X] [--rolling none|plastic|simplified|nonlinear]\n"
          "               [--particles N] [--seed N] [--strain-end X] [--out DIR] [--quick]\n"
          "               [--scalar double|float] [--ledger on|off] [--dt-fraction X] [--width B | --beta X]\n"
+         "               [--prepare-dt-fraction X] [--eq12 printed|cancelled]\n"
          "               [--inertial-number X] [--damping X] [--confining MPA] [--porosity X]\n"
          "The paper's biaxial test (An et al. 2018, section 2.4); see docs/biaxial.md.\n";
 }
@@ -130,6 +136,11 @@ inline Options parse_options(int argc, const char* const* argv) {
       detail::require(!o.out.empty(), option, o.out, "a directory name");
     } else if (option == "--dt-fraction") {
       o.dt_fraction = number("in (0, 1]", [](double v) { return v > 0 && v <= 1; });
+    } else if (option == "--prepare-dt-fraction") {
+      o.prepare_dt_fraction = number("in (0, 1]", [](double v) { return v > 0 && v <= 1; });
+    } else if (option == "--eq12") {
+      o.eq12 =
+          parse_choice<Eq12Form>(option, value(), {{"printed", Eq12Form::printed}, {"cancelled", Eq12Form::cancelled}});
     } else if (option == "--width") {
       o.width = number("> 0 (m)", [](double v) { return v > 0; });
     } else if (option == "--beta") {
@@ -164,6 +175,7 @@ inline const char* to_string(RollingLaw r) {
   }
   return "?";
 }
+inline const char* to_string(Eq12Form f) { return f == Eq12Form::cancelled ? "cancelled" : "printed"; }
 inline const char* to_string(Scalar s) { return s == Scalar::float32 ? "float" : "double"; }
 
 }  // namespace biaxial

@@ -122,7 +122,7 @@ Preparation prepare(World& world, const Options& o, const std::vector<double>& d
   const double r_min = 0.5 * d_low;
   const T mass = T(Sand::density * 3.14159265358979323846 * r_min * r_min * double(world.settings().thickness));
   const auto small = microcontact::Body<T>::disk(mass, T(r_min));
-  prep.dt = o.dt_fraction *
+  prep.dt = o.preparation_dt_fraction() *
             double(std::min(microcontact::critical_time_step(small, small, world.pair_law()),
                             microcontact::critical_time_step(small, microcontact::Body<T>::wall(), world.wall_law())));
 
@@ -161,7 +161,7 @@ Preparation prepare(World& world, const Options& o, const std::vector<double>& d
   const auto& gp = gen.particles();
   for (std::size_t i = 0; i < gp.size(); ++i) world.add_disk(gp.x[i], gp.y[i], gp.radius[i], T(Sand::density));
   add_box(world, Sand::width, Sand::height);
-  prep.dt = o.dt_fraction * double(world.critical_time_step());
+  prep.dt = o.preparation_dt_fraction() * double(world.critical_time_step());
   world.settings().time_step = T(prep.dt);
   for (std::size_t w = 0; w < 4; ++w) detail::set_servo(world, w, target, 0.02);
   const auto confine = [&](std::uint64_t min_steps, std::uint64_t max_steps) {

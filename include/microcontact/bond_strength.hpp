@@ -2,6 +2,7 @@
 /// (docs/laws/bond_strength.md).
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <utility>
@@ -54,6 +55,30 @@ class Eq12Strength {
     std::array<double, 3> numerator{10410.0, -3062658.0, 154887270.0};
     std::array<double, 4> denominator{1.0, -308.0, 19620.0, -249375.0};
   };
+
+  /// Eq. 12 with its two near-cancelling pole-zero pairs cancelled (our reading, not the paper's;
+  /// docs/laws/bond_strength.md): N = a2 (x - x1)(x - x2) and D = b3 (x - y1)(x - y2)(x - y3) in x = eps^2,
+  /// with x1 ~ y1 and x2 ~ y2, leave R_nb = (a2 / b3) / (x - y3) = n0 / (1 - x / y3), n0 = -a2 / (b3 y3),
+  /// with y3 (eps ~ 0.2426) the root of the printed D beyond the fit's range. Floor 0, default ceiling 2 n0.
+  static Coefficients cancelled_coefficients(const Coefficients& printed = {}) {
+    const auto& b = printed.denominator;
+    const auto den = [&b](double x) { return b[0] + x * (b[1] + x * (b[2] + x * b[3])); };
+    double lo = 0.02, hi = 0.09;  // in x = eps^2: brackets y3 alone (y1, y2 < 0.0155), D(lo) > 0 > D(hi)
+    if (!(den(lo) * den(hi) < 0))
+      throw invalid_parameter("Eq. 12 denominator at eps^2 = 0.02 and 0.09", den(lo), "of opposite signs");
+    for (int k = 0; k < 200 && std::nextafter(lo, hi) < hi; ++k) {
+      const double mid = 0.5 * (lo + hi);
+      ((den(mid) > 0) == (den(lo) > 0) ? lo : hi) = mid;
+    }
+    const double y3 = 0.5 * (lo + hi);
+    Coefficients c;
+    c.numerator = {-printed.numerator[2] / (b[3] * y3), 0.0, 0.0};
+    c.denominator = {1.0, -1.0 / y3, 0.0, 0.0};
+    return c;
+  }
+
+  /// The cancelled form (cancelled_coefficients()) with the default floor, ceiling and strain limit.
+  static Eq12Strength cancelled() { return Eq12Strength(cancelled_coefficients()); }
 
   explicit Eq12Strength(Coefficients c = {}, T floor = T(0), T ceiling = T(-1), T strain_limit = T(0.15))
       : c_(c),

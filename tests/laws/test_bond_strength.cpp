@@ -131,3 +131,43 @@ TEST_CASE("Eq. 12 drives a bonded contact: R_nb evaluated once a step, a tension
   CHECK(eq12(strain) < 5000);
   CHECK(eq12(strain - 1e-4) >= 5000);
 }
+
+TEST_CASE("Eq. 12 cancelled: y3 is a root of the printed denominator, beyond the fit's range",
+          "[eq12][bond_strength][cancelled]") {
+  const auto c = Eq12Strength<double>::cancelled_coefficients();
+  const double y3 = -1 / c.denominator[1];  // the cancelled denominator is 1 - x / y3, x = eps^2
+  const auto& b = Eq12Strength<double>::Coefficients{}.denominator;
+  const auto den = [&b](double x) { return b[0] + x * (b[1] + x * (b[2] + x * b[3])); };
+  const double dx = 1e-12 * y3;
+  CHECK(den(y3 - dx) * den(y3 + dx) <= 0);  // D changes sign within 1e-12 y3 of it
+  CHECK_THAT(std::sqrt(y3), WithinAbs(0.2426, 5e-4));
+  // The closed form a2 / (b3 (x - y3)), evaluated directly.
+  CHECK_THAT(c.numerator[0], Catch::Matchers::WithinRel(154887270.0 / (249375.0 * y3), 1e-14));
+  CHECK(c.numerator[1] == 0.0);
+  CHECK(c.numerator[2] == 0.0);
+}
+
+TEST_CASE("Eq. 12 cancelled: no sign change and no pole on [0, 0.15], monotone, in [floor, ceiling]",
+          "[eq12][bond_strength][cancelled]") {
+  const auto cancelled = Eq12Strength<double>::cancelled();
+  double previous = cancelled.raw(0.0);
+  for (int k = 1; k <= 15000; ++k) {
+    const double e = 0.15 * k / 15000;
+    const double r = cancelled.raw(e);
+    CAPTURE(e);
+    CHECK(r > previous);  // rises: a pole or a sign change would break the rise
+    CHECK(r < 2 * previous);
+    CHECK(cancelled(e) == r);  // never clamped
+    previous = r;
+  }
+  CHECK(cancelled.ceiling() == 2 * cancelled.raw(0.0));
+}
+
+TEST_CASE("Eq. 12 cancelled: within 5 % of the printed form at the table strains away from the poles",
+          "[eq12][bond_strength][cancelled]") {
+  const auto cancelled = Eq12Strength<double>::cancelled();
+  for (double e : {0.0, 0.02, 0.05, 0.08, 0.10, 0.13, 0.15}) {  // 0.064-0.068, 0.12: within 0.005 of a pole
+    CAPTURE(e);
+    CHECK_THAT(cancelled.raw(e), Catch::Matchers::WithinRel(eq12.raw(e), 0.05));
+  }
+}
