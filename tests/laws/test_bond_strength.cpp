@@ -57,7 +57,7 @@ TEST_CASE("Eq. 12: raw() is negative on (0.06604, 0.06650) and (0.12413, 0.12415
   }
 }
 
-TEST_CASE("Eq. 12: huge next to the poles near 0.06650 and 0.12413; the law gets a finite value in [floor, ceiling]",
+TEST_CASE("Eq. 12: huge next to the poles near 0.06650 and 0.12413, the law gets a finite value in [floor, ceiling]",
           "[eq12][bond_strength][poles]") {
   for (const auto& bracket : {pole(0.06649, 0.06651), pole(0.12412, 0.124135)}) {
     const double p = bracket.first;

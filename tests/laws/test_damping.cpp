@@ -32,7 +32,7 @@ Increment<double> moving(double overlap, double vn, double vs) {
 }
 }  // namespace
 
-TEST_CASE("Damping: F_d = 2 zeta sqrt(m* K) v on the normal and the tangential force; work F_d v dt", "[damping]") {
+TEST_CASE("Damping: F_d = 2 zeta sqrt(m* K) v on the normal and the tangential force, work F_d v dt", "[damping]") {
   const Damped law(ratios(0.5, 0.25));
   Damped::State s{};
   EnergyLedger<double> ledger;
@@ -61,7 +61,7 @@ TEST_CASE("Damping: unbonded, the total normal force stays >= 0 unless damping_n
   CHECK_THAT(free.update(t, opening, {dt, 0}).fn, WithinRel(62.0 - 2 * 0.5 * std::sqrt(mass * kn) * 10, 1e-12));
 }
 
-TEST_CASE("Damping: while bonded the total normal force may be tensile; the tangential total is not clamped",
+TEST_CASE("Damping: while bonded the total normal force may be tensile, the tangential total is not clamped",
           "[damping][eq1][eq2]") {
   const DampedBonded law(ratios(0.5, 0.5));
   DampedBonded::State s{};
@@ -81,7 +81,7 @@ TEST_CASE("Damping: unbonded, the total tangential force is clamped at the Coulo
   CHECK(ledger.damping >= 0.0);
 }
 
-TEST_CASE("Damping: the dashpots never do positive work on random paths; NoDamping tallies nothing",
+TEST_CASE("Damping: the dashpots never do positive work on random paths, NoDamping tallies nothing",
           "[damping][energy][random]") {
   std::mt19937_64 rng(11);
   for (int n = 0; n < 100; ++n) {

@@ -71,7 +71,7 @@ TEST_CASE("Eq. 9: monotonic loading follows Eq. 9 exactly at many theta, and neg
   }
 }
 
-TEST_CASE("Eq. 9: unloading is secant, M = M(theta_max) theta / theta_max, in both signs; reloading rejoins Eq. 9",
+TEST_CASE("Eq. 9: unloading is secant, M = M(theta_max) theta / theta_max, in both signs, reloading rejoins Eq. 9",
           "[rolling][eq9][unloading]") {
   const double overlap = 1e-5, fn = kn * overlap;
   const double t0 = theta0(fn), peak = 3 * t0;

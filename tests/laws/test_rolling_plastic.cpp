@@ -25,7 +25,7 @@ TEST_CASE("Eq. 4: the rolling stiffness is K_r = K_n B^2 / 12", "[rolling][eq4]"
 }
 
 TEST_CASE(
-    "Eqs. 3-4, 8: unbonded rolling is elastic K_r theta up to F_n B / 6, then plastic; unloading elastic, both "
+    "Eqs. 3-4, 8: unbonded rolling is elastic K_r theta up to F_n B / 6, then plastic, unloading elastic, both "
     "signs",
     "[rolling][eq4][eq8][energy]") {
   DrivenContact<RollingFrictionContactd> c({}, false);

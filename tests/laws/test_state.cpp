@@ -75,7 +75,7 @@ TEST_CASE("State: a copied state continues exactly like the original (trivially 
   }
 }
 
-TEST_CASE("State: a default state is unbonded; install_bond is a no-op without bonded parts", "[state][bond]") {
+TEST_CASE("State: a default state is unbonded, install_bond is a no-op without bonded parts", "[state][bond]") {
   BondedContactd::State s{};
   CHECK_FALSE(BondedContactd::bonded(s));
   CHECK(BondedContactd::failure(s) == Failure::none);

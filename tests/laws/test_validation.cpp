@@ -60,7 +60,7 @@ TEST_CASE("Validation: stiffnesses negative, zero or non-finite", "[validation][
   }
 }
 
-TEST_CASE("Validation: friction mu < 0 or non-finite; R_tb < 0", "[validation][eq2]") {
+TEST_CASE("Validation: friction mu < 0 or non-finite, R_tb < 0", "[validation][eq2]") {
   for (double v : {-0.1, infinity, not_a_number}) {
     expect_invalid_law<FrictionalContactd>(&Parameters<double>::mu, v, "mu", "finite and >= 0");
     expect_invalid_law<BondedContactd>(&Parameters<double>::shear_strength, v, "shear_strength", "finite and >= 0");
