@@ -5,7 +5,8 @@
 #   bench/run_contact_bench.sh [BUILD_DIR] [extra Google Benchmark options]
 # Environment: BENCH_CPU (the core to pin to with taskset, default 1; empty: no pinning),
 # BENCH_REPETITIONS (default 20), BENCH_MIN_TIME (seconds per repetition, default 0.05): many short
-# repetitions give steadier medians than a few long ones on a busy machine.
+# repetitions give steadier medians than a few long ones on a busy machine. BENCH_CSV=FILE prints the
+# table of an earlier run's CSV output instead of running.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${1:-${TMPDIR:-/tmp}/microcontact-bench}
@@ -16,20 +17,23 @@ min_time=${BENCH_MIN_TIME:-0.05}
 
 cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release \
   -DMICROCONTACT_BUILD_TESTS=OFF -DMICROCONTACT_BUILD_EXAMPLES=OFF >/dev/null
-cmake --build "$build" --target microcontact_bench -j 2 >/dev/null
-
-pin=()
-if [[ -n $cpu ]] && command -v taskset >/dev/null && taskset -c "$cpu" true 2>/dev/null; then
-  pin=(taskset -c "$cpu")
-fi
 csv="$build/bench/contact_bench.csv"
-command=("${pin[@]}" "$build/bench/microcontact_bench" --benchmark_repetitions="$repetitions"
-  --benchmark_report_aggregates_only=true --benchmark_enable_random_interleaving=true
-  --benchmark_min_time="$min_time" --benchmark_out="$csv" --benchmark_out_format=csv "$@")
-echo "running: ${command[*]}" >&2
-"${command[@]}" >&2
+if [[ -z ${BENCH_CSV:-} ]]; then
+  cmake --build "$build" --target microcontact_bench -j 2 >/dev/null
+  pin=()
+  if [[ -n $cpu ]] && command -v taskset >/dev/null && taskset -c "$cpu" true 2>/dev/null; then
+    pin=(taskset -c "$cpu")
+  fi
+  command=("${pin[@]}" "$build/bench/microcontact_bench" --benchmark_repetitions="$repetitions"
+    --benchmark_report_aggregates_only=true --benchmark_enable_random_interleaving=true
+    --benchmark_min_time="$min_time" --benchmark_out="$csv" --benchmark_out_format=csv "$@")
+  echo "running: ${command[*]}" >&2
+  "${command[@]}" >&2
+else
+  csv=$BENCH_CSV  # print the table of an earlier run
+fi
 
-echo "machine: $(lscpu | sed -n 's/^Model name: *//p'), $(nproc) cores; load average $(cut -d' ' -f1-3 /proc/loadavg)"
+echo "machine: $(lscpu | sed -n 's/^Model name: *//p'), $(nproc) cores; $(grep -m1 '^Load Average' "$csv")"
 echo "compiler: $(sed -n 's/^CMAKE_CXX_COMPILER:[A-Z]*=//p' "$build/CMakeCache.txt") ($("$(sed -n 's/^CMAKE_CXX_COMPILER:[A-Z]*=//p' "$build/CMakeCache.txt")" --version | head -n 1)), -O3 -DNDEBUG (CMAKE_BUILD_TYPE=Release), no -march"
 echo "medians of $repetitions repetitions, ns per contact update; ratio = time / BM_handwritten/minimal, same scalar and batch"
 echo
@@ -62,15 +66,15 @@ awk -F, '
     parts["full"] = "full_noledger + EnergyLedger"
     parts["nonlinear"] = "BondedNormal + BondedTangential + NonlinearRolling + EnergyLedger"
     parts["full_damped"] = "full + ViscousDamping"
-    print "| benchmark | parts | state bytes | 1e5 shuffled | ratio | 1e5 grouped | ratio | 1e4 shuffled | ratio | bonded | sliding |"
-    print "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|"
+    print "| benchmark | parts | scalar | state bytes | 1e5 shuffled | ratio | 1e5 grouped | ratio | 1e4 shuffled | ratio | bonded | sliding |"
+    print "|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|"
     split("double float", scalars, " ")
     for (s = 1; s <= 2; ++s) for (k = 1; k <= n; ++k) {
       c = order[k]; f = "handwritten/" scalars[s] "/"; p = c "/" scalars[s] "/"
       if (!((p "100000") in ns)) continue
       label = (c == "handwritten") ? "BM_handwritten/minimal" : "BM_contact/" c
-      printf "| `%s/%s` | %s | %d | %.2f | %.3f | %.2f | %.3f | %.2f | %.3f | %.3f | %.3f |\n", label, scalars[s],
-             parts[c], bytes[p "100000"], ns[p "100000"], ns[p "100000"] / ns[f "100000"], ns[p "g100000"],
+      printf "| `%s/%s` | %s | %s | %d | %.2f | %.3f | %.2f | %.3f | %.2f | %.3f | %.3f | %.3f |\n", label, scalars[s],
+             parts[c], scalars[s], bytes[p "100000"], ns[p "100000"], ns[p "100000"] / ns[f "100000"], ns[p "g100000"],
              ns[p "g100000"] / ns[f "g100000"], ns[p "10000"], ns[p "10000"] / ns[f "10000"], bonded[p "100000"],
              sliding[p "100000"]
     }
