@@ -56,6 +56,8 @@ def main(run_root, out_dir, reference_fraction):
         q = [interpolate(*r["curve"], x) for x in grid]
         qr = [interpolate(*ref["curve"], x) for x in grid]
         l2 = math.sqrt(sum((a - b) ** 2 for a, b in zip(q, qr)) / sum(b * b for b in qr))
+        rise = [k for k, x in enumerate(grid) if x <= rs["axial_strain_at_peak"]]  # up to the reference's peak
+        l2_rise = math.sqrt(sum((q[k] - qr[k]) ** 2 for k in rise) / sum(qr[k] ** 2 for k in rise))
         peak, peak_ref = s["peak_deviatoric_stress_mpa"], rs["peak_deviatoric_stress_mpa"]
         ledger = r["opt"]["ledger"] == "on"
         rows.append({
@@ -68,6 +70,7 @@ def main(run_root, out_dir, reference_fraction):
             "bonds": s["contacts_bonded_initial"],
             "steps": s["steps"],
             "l2_error": l2,
+            "l2_error_to_peak": l2_rise,
             "peak_mpa": peak,
             "peak_error": abs(peak - peak_ref) / peak_ref,
             "strain_at_peak": s["axial_strain_at_peak"],
@@ -86,17 +89,21 @@ def main(run_root, out_dir, reference_fraction):
         for r in rows:
             w.writerow({k: (f"{v:.6g}" if isinstance(v, float) else v) for k, v in r.items()})
     with open(os.path.join(out_dir, "sweep.md"), "w") as f:
-        f.write("| rolling | dt fraction | scalar | ledger | L2 error | peak (MPa) | peak error | strain at peak | "
+        f.write("| rolling | dt fraction | scalar | ledger | L2 error | L2 error to the peak | peak (MPa) | peak error | strain at peak | "
                 "cracks at end | energy residual | shearing CPU (s) | shearing wall (s) | ns/disk/step (CPU) |\n")
-        f.write("|---|---|---|---|---|---|---|---|---|---|---|---|---|\n")
+        f.write("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n")
         for r in rows:
             res = "-" if math.isnan(r["energy_residual_relative"]) else f"{r['energy_residual_relative']:.1e}"
             tag = " (reference)" if r["run"] == "reference" else ""
             f.write(f"| {r['rolling']}{tag} | {r['dt_fraction']:g} | {r['scalar']} | {r['ledger']} | "
-                    f"{r['l2_error']:.3f} | {r['peak_mpa']:.3f} | {r['peak_error']:.3f} | "
+                    f"{r['l2_error']:.3f} | {r['l2_error_to_peak']:.4f} | {r['peak_mpa']:.3f} | {r['peak_error']:.3f} | "
                     f"{100 * r['strain_at_peak']:.2f} % | {r['microcracks_final']} | {res} | "
                     f"{r['shearing_cpu_s']:.1f} | {r['shearing_wall_s']:.1f} | {r['ns_per_particle_step_cpu']:.1f} |\n")
-    write_svg(os.path.join(out_dir, "sweep.svg"), [r for r in rows if r["run"] == "sweep"], reference_fraction)
+    sweep = [r for r in rows if r["run"] == "sweep"]
+    write_svg(os.path.join(out_dir, "sweep.svg"), sweep, "l2_error",
+              f"relative L2 error, 0-{100 * strain_end:.2g} % (vs dt fraction {reference_fraction:g})")
+    write_svg(os.path.join(out_dir, "sweep_to_peak.svg"), sweep, "l2_error_to_peak",
+              f"relative L2 error up to the peak (vs dt fraction {reference_fraction:g})")
 
 
 def pareto(points):
@@ -109,10 +116,11 @@ def pareto(points):
     return front
 
 
-def write_svg(path, rows, reference_fraction):
+def write_svg(path, rows, metric, label):
+    """Shearing CPU time against `metric`, log-log, with the Pareto front of each rolling law."""
     width, height, left, right, top, bottom = 640, 420, 70, 170, 20, 50
     xs = [r["shearing_cpu_s"] for r in rows]
-    ys = [max(r["l2_error"], 1e-4) for r in rows]
+    ys = [max(r[metric], 1e-4) for r in rows]
     x0, x1 = math.floor(math.log10(min(xs))), math.ceil(math.log10(max(xs)))
     y0, y1 = math.floor(math.log10(min(ys))), math.ceil(math.log10(max(ys)))
     px = lambda x: left + (math.log10(x) - x0) / (x1 - x0) * (width - left - right)
@@ -129,13 +137,13 @@ def write_svg(path, rows, reference_fraction):
     out.append(f'<text x="{(left + width - right) / 2}" y="{height - 12}" text-anchor="middle">'
                f'CPU time of the shearing stage (s)</text>')
     out.append(f'<text transform="translate(16,{(top + height - bottom) / 2}) rotate(-90)" text-anchor="middle">'
-               f'relative L2 error of the curve (vs dt fraction {reference_fraction:g})</text>')
+               f'{label}</text>')
     for law, c in colour.items():
-        front = pareto([(r["shearing_cpu_s"], max(r["l2_error"], 1e-4)) for r in rows if r["rolling"] == law])
+        front = pareto([(r["shearing_cpu_s"], max(r[metric], 1e-4)) for r in rows if r["rolling"] == law])
         pts = " ".join(f"{px(x):.1f},{py(y):.1f}" for x, y in front)
         out.append(f'<polyline points="{pts}" fill="none" stroke="{c}" stroke-dasharray="4 3"/>')
     for r in rows:
-        x, y, c = px(r["shearing_cpu_s"]), py(r["l2_error"]), colour[r["rolling"]]
+        x, y, c = px(r["shearing_cpu_s"]), py(r[metric]), colour[r["rolling"]]
         fill = c if r["ledger"] == "on" else "white"
         shape = (f'<circle cx="{x:.1f}" cy="{y:.1f}" r="5"' if r["scalar"] == "double" else
                  f'<rect x="{x - 4.5:.1f}" y="{y - 4.5:.1f}" width="9" height="9"')
