@@ -183,7 +183,7 @@ int run(const Options& o) {
   energies.add("e_strain_rolling", e.strain_rolling).add("e_friction", e.slip).add("e_rolling", e.rolling);
   energies.add("e_kinetic", e.kinetic).add("e_bond", e.bond_total()).add("e_bond_tension", e.bond[1]);
   energies.add("e_bond_shear", e.bond[2]).add("e_bond_rolling", e.bond[3]).add("e_damping_local", e.local);
-  energies.add("e_damping_viscous", e.viscous).add("e_residual", e.residual());
+  energies.add("e_damping_viscous", e.viscous).add("e_exchange", e.exchange).add("e_residual", e.residual());
   energies.add("e_bond_paper_eq18", e.paper_bond());
   Json grading;
   grading.add("assumed_curve", "P(d) = (d^q - d_min^q) / (d_max^q - d_min^q), by mass");

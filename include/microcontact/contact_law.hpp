@@ -132,7 +132,11 @@ class ContactLaw {
     if constexpr (Ledger::enabled) {
       if constexpr (!TangentialPart::bonded) ledger.slip += slip;
       if constexpr (RollingPart::bonded) {
-        if (roll > T(0)) ledger.bond[int(Failure::rolling)] += roll;  // Eq. 9 softening is bond damage
+        if (roll > T(0)) {
+          ledger.bond[int(Failure::rolling)] += roll;  // Eq. 9 softening is bond damage
+        } else if (roll < T(0)) {
+          ledger.exchange -= roll;  // Eq. 9's envelope lifted by F_n or R_nb at fixed rotation
+        }
       } else {
         ledger.rolling += roll;
       }

@@ -15,13 +15,16 @@ struct NullLedger {
 
 /// Cumulative dissipation, J. Stored energy is not here: it is a query on the
 /// contact state (ContactLaw::stored_energy). Closure on any path:
-///   work on the contact = stored energy + slip + rolling + bond_total() + damping.
+///   work on the contact + exchange = stored energy + slip + rolling + bond_total() + damping.
 template <class T>
 struct EnergyLedger {
   static constexpr bool enabled = true;
   T slip = T(0);     ///< Coulomb sliding, Eq. 15 (<F_s> times slip increment)
   T rolling = T(0);  ///< plastic rolling, Eq. 16 (<M> times plastic rotation)
   T damping = T(0);  ///< viscous dashpots
+  /// Energy the springs gained without work, >= 0: only NonlinearRolling, whose Eq. 9 envelope
+  /// follows F_n and R_nb, so that their rise at fixed rotation lifts the moment. Zero otherwise.
+  T exchange = T(0);
   /// Bond breakage and damage by failure mode (index = Failure): stored energy
   /// released when a bond breaks, plus Eq. 9 softening before the break.
   std::array<T, failure_mode_count> bond{};
@@ -32,6 +35,7 @@ struct EnergyLedger {
     slip += o.slip;
     rolling += o.rolling;
     damping += o.damping;
+    exchange += o.exchange;
     for (int i = 0; i < failure_mode_count; ++i) bond[i] += o.bond[i];
     return *this;
   }

@@ -94,7 +94,8 @@ class SimplifiedRolling : public PlasticRolling<T> {
 /// Unloading (the paper gives none): damage with secant unloading, M = M(theta_max) theta / theta_max
 /// once theta_max = max |theta| has passed theta_0. Softening dissipates into the bond ledger.
 /// The bond breaks (rolling failure) when its share (theta_0 / theta_max)^2 falls to `residual`;
-/// from then on the law is PlasticRolling.
+/// from then on the law is PlasticRolling. The envelope follows F_n and R_nb: when they rise at
+/// fixed rotation the spring gains energy no rolling work paid for (EnergyLedger::exchange).
 template <class T>
 class NonlinearRolling : public PlasticRolling<T> {
  public:
@@ -137,8 +138,9 @@ class NonlinearRolling : public PlasticRolling<T> {
     } else {
       m = std::copysign(envelope(theta_max, fn, bond_strength) * (a / theta_max), theta);
     }
-    // Discrete 1/2 (M dtheta - theta dM): zero on the elastic and secant branches.
-    damage = std::max(T(0), T(0.5) * (s.m * theta - m * theta_old));
+    // Discrete 1/2 (M dtheta - theta dM): zero on the elastic and secant branches, positive on
+    // softening; negative when a rise of F_n or R_nb lifts the envelope at fixed rotation.
+    damage = T(0.5) * (s.m * theta - m * theta_old);
     s.theta = theta;
     s.theta_max = theta_max;
     return m;

@@ -1,4 +1,4 @@
-// The energy identity: work on the contact = stored energy + ledger.total(), on random paths of
+// The energy identity: work on the contact + exchange = stored energy + ledger.total(), on random paths of
 // every composition; and the null ledger changes nothing (docs/laws/energy.md).
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -43,7 +43,7 @@ TEMPLATE_LIST_TEST_CASE("Energy identity: exact to rounding on random paths with
     const auto path = law_test::random_path<double>(rng, 3, 100, 1e-5);
     for (const auto& point : path) c.move_to(point);
     REQUIRE(c.law.failure(c.state) == Failure::none);
-    CHECK(std::abs(c.work - c.law.stored_energy(c.state) - c.ledger.total()) <= rounding(c, int(path.size())));
+    CHECK(std::abs(c.work + c.ledger.exchange - c.law.stored_energy(c.state) - c.ledger.total()) <= rounding(c, int(path.size())));
   }
 }
 
@@ -58,9 +58,9 @@ TEMPLATE_LIST_TEST_CASE("Energy identity: within the step-size bound on random p
   int breaks = 0;
   for (int n = 0; n < paths; ++n) {
     DrivenContact<Law> c(p);
-    // Eq. 9 at constant F_n only: when F_n moves the envelope under a damaged secant, the stored
-    // energy changes with no work done, and the law tallies only the decrease (docs/laws/energy.md).
-    const auto path = law_test::random_path<double>(rng, 5, 60, nonlinear ? 2e-6 : -1);
+    // F_n varies: under a damaged Eq. 9 secant a rise of F_n lifts the moment with no work done,
+    // which the ledger books as exchange (docs/laws/energy.md).
+    const auto path = law_test::random_path<double>(rng, 5, 60);
     // The discretisation of each step (docs/laws/energy.md): the divider's kink (K_n du_n^2), the
     // slider's and roller's limits changing with F_n in a reversing step, Eq. 9's damage growing in
     // a step that crosses theta = 0, and at a break the trial forces against the forces after it.
@@ -81,7 +81,7 @@ TEMPLATE_LIST_TEST_CASE("Energy identity: within the step-size bound on random p
         bound += 0.5 * (m0 + kr * dr + kr * std::abs(point.rotation) + std::abs(c.law.moment(c.state))) * dr;
       }
     }
-    CHECK(std::abs(c.work - c.law.stored_energy(c.state) - c.ledger.total()) <= bound + rounding(c, int(path.size())));
+    CHECK(std::abs(c.work + c.ledger.exchange - c.law.stored_energy(c.state) - c.ledger.total()) <= bound + rounding(c, int(path.size())));
   }
   if (Law::has_bond) CHECK(breaks > paths / 4);
 }

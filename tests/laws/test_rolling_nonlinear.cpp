@@ -114,8 +114,7 @@ TEST_CASE("Eq. 9: the bond breaks (rolling failure) when (theta_0 / theta_max)^2
 }
 
 TEST_CASE(
-    "Eq. 9: on a damaged secant the moment follows F_n at fixed theta, with no work done (documented limit of "
-    "the energy identity)",
+    "Eq. 9: on a damaged secant the moment follows F_n at fixed theta, and the ledger books the gain as exchange",
     "[rolling][eq9][energy]") {
   const double u1 = 1e-5, u2 = 2e-5, fn1 = kn * u1, fn2 = kn * u2;
   const double peak = 3 * theta0(fn1), theta = 2 * theta0(fn1);
@@ -124,12 +123,15 @@ TEST_CASE(
   c.move_linearly({u1, 0, theta}, 100);
   const double m1 = c.last.m;
   CHECK_THAT(m1, WithinRel(eq9(peak, fn1) * theta / peak, 1e-12));
-  const double before = c.work - c.law.stored_energy(c.state) - c.ledger.total();
+  const double before = c.work + c.ledger.exchange - c.law.stored_energy(c.state) - c.ledger.total();
+  const double exchange_before = c.ledger.exchange;
   c.move_to({u2, 0, theta});
   REQUIRE(peak > theta0(fn2));
   CHECK_THAT(c.last.m, WithinRel(eq9(peak, fn2) * theta / peak, 1e-12));
   CHECK(c.last.m > m1);
-  // The rolling spring gains 1/2 (M2 - M1) theta that no work paid for; the law tallies no negative damage.
-  const double after = c.work - c.law.stored_energy(c.state) - c.ledger.total();
-  CHECK_THAT(after - before, WithinAbs(-0.5 * (c.last.m - m1) * theta, 1e-9 * m1 * theta));
+  // The rolling spring gains 1/2 (M2 - M1) theta that no work paid for: booked as exchange, not as
+  // negative damage, so the identity still closes.
+  const double after = c.work + c.ledger.exchange - c.law.stored_energy(c.state) - c.ledger.total();
+  CHECK_THAT(c.ledger.exchange - exchange_before, WithinRel(0.5 * (c.last.m - m1) * theta, 1e-9));
+  CHECK_THAT(after - before, WithinAbs(0.0, 1e-9 * m1 * theta));
 }

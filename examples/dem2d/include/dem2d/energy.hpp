@@ -22,8 +22,9 @@ struct Energy {
   double viscous = 0;                                           ///< the contact dashpots
   double local = 0;                                             ///< Cundall's local non-viscous damping
   double kinetic = 0;  ///< E_k, translation + rotation, at the full step (leapfrog-consistent form)
+  double exchange = 0;  ///< energy the Eq. 9 rolling springs gained from F_n and R_nb (EnergyLedger::exchange)
 
-  double input() const noexcept { return boundary + gravity + initial; }
+  double input() const noexcept { return boundary + gravity + initial + exchange; }
   double bond_total() const noexcept { return bond[1] + bond[2] + bond[3]; }
   double damping() const noexcept { return viscous + local; }
   /// E_w - (E_s + E_f + E_r + E_k + E_b + E_damping): a measured error, zero for an exact scheme.

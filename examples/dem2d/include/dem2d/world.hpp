@@ -493,6 +493,7 @@ Energy World<P, W, L>::energy() const {
   if constexpr (L::enabled) {
     e.slip = double(ledger_.slip);
     e.rolling = double(ledger_.rolling);
+    e.exchange = double(ledger_.exchange);
     e.viscous = double(ledger_.damping) + dashpot_work_;
     for (int k = 0; k < microcontact::failure_mode_count; ++k)
       e.bond[std::size_t(k)] = double(ledger_.bond[std::size_t(k)]);
