@@ -43,7 +43,8 @@ TEMPLATE_LIST_TEST_CASE("Energy identity: exact to rounding on random paths with
     const auto path = law_test::random_path<double>(rng, 3, 100, 1e-5);
     for (const auto& point : path) c.move_to(point);
     REQUIRE(c.law.failure(c.state) == Failure::none);
-    CHECK(std::abs(c.work + c.ledger.exchange - c.law.stored_energy(c.state) - c.ledger.total()) <= rounding(c, int(path.size())));
+    CHECK(std::abs(c.work + c.ledger.exchange - c.law.stored_energy(c.state) - c.ledger.total()) <=
+          rounding(c, int(path.size())));
   }
 }
 
@@ -81,7 +82,8 @@ TEMPLATE_LIST_TEST_CASE("Energy identity: within the step-size bound on random p
         bound += 0.5 * (m0 + kr * dr + kr * std::abs(point.rotation) + std::abs(c.law.moment(c.state))) * dr;
       }
     }
-    CHECK(std::abs(c.work + c.ledger.exchange - c.law.stored_energy(c.state) - c.ledger.total()) <= bound + rounding(c, int(path.size())));
+    CHECK(std::abs(c.work + c.ledger.exchange - c.law.stored_energy(c.state) - c.ledger.total()) <=
+          bound + rounding(c, int(path.size())));
   }
   if (Law::has_bond) CHECK(breaks > paths / 4);
 }

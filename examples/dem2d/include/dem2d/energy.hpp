@@ -21,7 +21,7 @@ struct Energy {
   std::array<double, microcontact::failure_mode_count> bond{};  ///< E_b released by bond breaks, by Failure
   double viscous = 0;                                           ///< the contact dashpots
   double local = 0;                                             ///< Cundall's local non-viscous damping
-  double kinetic = 0;  ///< E_k, translation + rotation, at the full step (leapfrog-consistent form)
+  double kinetic = 0;   ///< E_k, translation + rotation, at the full step (leapfrog-consistent form)
   double exchange = 0;  ///< energy the Eq. 9 rolling springs gained from F_n and R_nb (EnergyLedger::exchange)
 
   double input() const noexcept { return boundary + gravity + initial + exchange; }
