@@ -113,9 +113,8 @@ TEST_CASE("Eq. 9: the bond breaks (rolling failure) when (theta_0 / theta_max)^2
   }
 }
 
-TEST_CASE(
-    "Eq. 9: on a damaged secant the moment follows F_n at fixed theta, and the ledger books the gain as exchange",
-    "[rolling][eq9][energy]") {
+TEST_CASE("Eq. 9: on a damaged secant the moment follows F_n at fixed theta, and the ledger books the gain as exchange",
+          "[rolling][eq9][energy]") {
   const double u1 = 1e-5, u2 = 2e-5, fn1 = kn * u1, fn2 = kn * u2;
   const double peak = 3 * theta0(fn1), theta = 2 * theta0(fn1);
   auto c = contact();
