@@ -49,13 +49,24 @@ class PlasticRolling {
 
   /// K_r = K_n B^2 / 12 (Eq. 4), N m / rad.
   T stiffness() const noexcept { return kr_; }
-  T trial(const State& s, T d_rotation) const noexcept { return s.m + kr_ * d_rotation; }
+  // The spring and its roller, for any state that holds the moment `m` (NonlinearRolling's too).
+  template <class S>
+  T trial(const S& s, T d_rotation) const noexcept {
+    return s.m + kr_ * d_rotation;
+  }
   /// Eq. 8 limit M_0^r = F_n B / 6; `fn` is the (non-negative) normal spring force.
-  T roll(const State& s, T trial, T fn, T& dissipated) const noexcept {
+  template <class S>
+  T roll(const S& s, T trial, T fn, T& dissipated) const noexcept {
     return detail::elastic_plastic(s.m, trial, sixth_width_ * fn, inverse_kr_, dissipated);
   }
-  static void store(State& s, T m) noexcept { s.m = m; }
-  static T moment(const State& s) noexcept { return s.m; }
+  template <class S>
+  static void store(S& s, T m) noexcept {
+    s.m = m;
+  }
+  template <class S>
+  static T moment(const S& s) noexcept {
+    return s.m;
+  }
   T energy(const State& s, bool) const noexcept { return T(0.5) * s.m * s.m * inverse_kr_; }
 
  protected:
@@ -149,12 +160,6 @@ class NonlinearRolling : public PlasticRolling<T> {
     return s.theta_max * sqrt_residual_ > theta0(fn, bond_strength);
   }
 
-  T trial(const State& s, T d_rotation) const noexcept { return s.m + this->kr_ * d_rotation; }
-  T roll(const State& s, T trial, T fn, T& dissipated) const noexcept {
-    return detail::elastic_plastic(s.m, trial, this->sixth_width_ * fn, this->inverse_kr_, dissipated);
-  }
-  static void store(State& s, T m) noexcept { s.m = m; }
-  static T moment(const State& s) noexcept { return s.m; }
   /// Secant energy 1/2 M theta while bonded (equal to 1/2 M^2 / K_r on the elastic branch).
   T energy(const State& s, bool bond_intact) const noexcept {
     return bond_intact ? T(0.5) * s.m * s.theta : T(0.5) * s.m * s.m * this->inverse_kr_;
