@@ -79,7 +79,7 @@ Trace trace(const Law& law, const History& h, double bond_strength) {
     in.overlap = h.overlap[i];
     in.d_rotation = h.d_rotation[i];
     law.update(s, in, step, ledger);
-    t.moment.push_back(Law::moment(s));
+    t.moment.push_back(law.moment(s));
     t.dissipated.push_back(ledger.rolling + ledger.bond_total());
   }
   return t;

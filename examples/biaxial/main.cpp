@@ -123,7 +123,7 @@ int run(const Options& o) {
   mean_d /= double(diameters.size());
   mc::Parameters<T> p;
   p.ks = T(table3_stiffness);
-  p.kn = T(o.eta * table3_stiffness);  // MODEL_NOTES 1: K_s held, K_n = eta K_s
+  p.kn = T(o.eta * table3_stiffness);  // docs/paper.md, section 1: K_s held, K_n = eta K_s
   p.mu = T(o.mu);
   p.shear_strength = T(table3_shear_strength);
   p.width = T(o.width > 0 ? o.width : o.beta * 0.5 * mean_d);  // B = beta x mean radius (nominal sizes)

@@ -59,7 +59,7 @@ double unbalanced_ratio(const World& w) {
   double contact = 0;
   std::size_t n = 0;
   for (const auto& c : w.pair_contacts()) {
-    const double fn = double(std::decay_t<decltype(w.pair_law())>::normal_force(c.state));
+    const double fn = double(w.pair_law().normal_force(c.state));
     if (fn > 0) contact += fn, ++n;
   }
   if (n == 0 || contact == 0) return 1;
@@ -129,7 +129,7 @@ Preparation prepare(World& world, const Options& o, const std::vector<double>& d
   // Stage 1b: equilibrium by radius expansion in the fixed box, frictionless (dense and isotropic).
   using Frictionless = microcontact::ContactLaw<T, microcontact::LinearNormal, microcontact::NoTangential>;
   microcontact::Parameters<T> frictionless;
-  frictionless.kn = world.pair_law().normal().stiffness();
+  frictionless.kn = world.pair_law().normal_stiffness();
   dem2d::Settings<T> settings = world.settings();
   settings.time_step = T(prep.dt);
   dem2d::World<Frictionless, Frictionless> gen{Frictionless{frictionless}, Frictionless{frictionless}, settings};

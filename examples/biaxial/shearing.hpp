@@ -67,7 +67,7 @@ Snapshot snapshot(const World& world, double strain, const std::vector<BoxAt>& b
   s.disks.reserve(p.size());
   for (std::size_t i = 0; i < p.size(); ++i) s.disks.push_back({double(p.x[i]), double(p.y[i]), double(p.radius[i])});
   for (const auto& c : world.pair_contacts()) {
-    const double fn = double(std::decay_t<decltype(world.pair_law())>::normal_force(c.state));
+    const double fn = double(world.pair_law().normal_force(c.state));
     if (fn != 0) s.forces.push_back({double(p.x[c.i]), double(p.y[c.i]), double(p.x[c.j]), double(p.y[c.j]), fn});
   }
   for (const auto& c : world.microcracks()) {

@@ -1,16 +1,18 @@
 /// @brief A contact law composed at compile time from its parts, and its per-contact state (docs/laws/README.md).
 #pragma once
 
-#include <algorithm>
+#include <limits>
+#include <string>
 #include <type_traits>
 
+#include "microcontact/coupling.hpp"
 #include "microcontact/damping.hpp"
-#include "microcontact/elastic_plastic.hpp"
 #include "microcontact/failure.hpp"
 #include "microcontact/increment.hpp"
 #include "microcontact/ledger.hpp"
 #include "microcontact/normal.hpp"
 #include "microcontact/parameters.hpp"
+#include "microcontact/part_contract.hpp"
 #include "microcontact/rolling.hpp"
 #include "microcontact/tangential.hpp"
 
@@ -21,8 +23,9 @@ struct NoBondState {};
 }  // namespace detail
 
 /// The contact law of An et al. (2018) and its relatives, one part per slot:
-/// Normal (Eq. 1), Tangential (Eq. 2), Rolling (Eqs. 3-11) and Damping.
-/// A part left out adds no byte to State and no instruction to update().
+/// Normal (Eq. 1), Tangential (Eq. 2), Rolling (Eqs. 3-11) and Damping. The slots' contract
+/// is docs/laws/parts.md, checked below. A part left out adds no byte to State and no
+/// instruction to update().
 template <class T, template <class> class Normal = LinearNormal, template <class> class Tangential = CoulombTangential,
           template <class> class Rolling = NoRolling, template <class> class Damping = NoDamping>
 class ContactLaw {
@@ -33,11 +36,15 @@ class ContactLaw {
   using RollingPart = Rolling<T>;
   using DampingPart = Damping<T>;
   static_assert(std::is_floating_point_v<T>, "the scalar must be float, double or long double");
+  static_assert(contract::normal_part<NormalPart>() && contract::limited_part<TangentialPart>() &&
+                contract::limited_part<RollingPart>() && contract::damping_part<DampingPart>());
 
   /// True when some part has a bond: only then does State carry the bond flag.
   static constexpr bool has_bond = NormalPart::bonded || TangentialPart::bonded || RollingPart::bonded;
 
-  /// The per-contact state: trivially copyable, for the host's own history arrays.
+  /// The per-contact state, one base per part: trivially copyable, for the host's own history
+  /// arrays (copy it with `=` or memcpy; reset it with `State{}`). Parts' field names may repeat:
+  /// the law reaches every field through its part, never by name.
   struct State : NormalPart::State,
                  TangentialPart::State,
                  RollingPart::State,
@@ -46,6 +53,12 @@ class ContactLaw {
 
   /// Validates the parameters that the parts use; throws invalid_parameter.
   explicit ContactLaw(const Parameters<T>& p = {}) : normal_(p), tangential_(p), rolling_(p), damping_(p) {}
+
+  /// The parts' names, e.g. "normal=bonded tangential=bonded rolling=simplified damping=none".
+  static std::string name() {
+    return std::string("normal=") + NormalPart::name + " tangential=" + TangentialPart::name +
+           " rolling=" + RollingPart::name + " damping=" + DampingPart::name;
+  }
 
   /// Installs the bond on a contact (a no-op without bonded parts). A broken bond never re-forms.
   static void install_bond(State& s) noexcept {
@@ -62,19 +75,32 @@ class ContactLaw {
     return Failure::none;
   }
 
+  /// For a host that swaps bodies i and j of a contact (half neighbour lists, a pair that moves
+  /// between processes): the state as seen from the other side, so that the next update with the
+  /// swapped geometry gives the same loads on each body.
+  static void mirror(State& s) noexcept {
+    NormalPart::mirror(s);
+    TangentialPart::mirror(s);
+    RollingPart::mirror(s);
+  }
+
   /// Advances one contact by one step. noexcept, allocation-free, no globals. Preconditions
   /// (not re-checked): finite increments, step.bond_strength finite and >= 0.
   template <class Ledger = NullLedger>
   Response<T> update(State& s, const Increment<T>& in, const StepContext<T>& step, Ledger& ledger) const noexcept {
+    Coupling<T> c;
+    c.bond_strength = step.bond_strength;
+    c.bonded = bonded(s);
+    c.tension = NormalPart::bonded && c.bonded;
     Response<T> r;
     if constexpr (has_bond) {
-      if (s.bonded) {
-        r = bonded_update(s, in, step, ledger);
-        return damp(r, s, in, step, ledger);
+      if (c.bonded) {
+        r = step_springs<true>(s, in, c, ledger);
+        return damp(r, s, in, step, c, ledger);
       }
     }
-    r = unbonded_update(s, in, ledger);
-    return damp(r, s, in, step, ledger);
+    r = step_springs<false>(s, in, c, ledger);
+    return damp(r, s, in, step, c, ledger);
   }
 
   Response<T> update(State& s, const Increment<T>& in, const StepContext<T>& step) const noexcept {
@@ -82,70 +108,108 @@ class ContactLaw {
     return update(s, in, step, none);
   }
 
-  /// Stored energy of each spring, J: a query on the state (Eq. 14 plus the rolling spring).
-  T normal_energy(const State& s) const noexcept { return normal_.energy(s); }
-  T shear_energy(const State& s) const noexcept { return tangential_.energy(s); }
-  T rolling_energy(const State& s) const noexcept { return rolling_.energy(s, bonded(s)); }
-  T stored_energy(const State& s) const noexcept { return normal_energy(s) + shear_energy(s) + rolling_energy(s); }
+  /// What the parts see of each other in the state `s` (the normal force and stiffness, the bond).
+  Coupling<T> coupling(const State& s, T bond_strength = T(0)) const noexcept {
+    Coupling<T> c;
+    c.bond_strength = bond_strength;
+    c.bonded = bonded(s);
+    c.tension = NormalPart::bonded && c.bonded;
+    c.fn = normal_.force(s);
+    c.kn = normal_.stiffness(s, c);
+    c.kn_inverse = normal_.compliance(s, c);
+    return c;
+  }
 
-  static T normal_force(const State& s) noexcept { return s.fn; }
-  static T shear_force(const State& s) noexcept { return TangentialPart::force(s); }
-  static T moment(const State& s) noexcept { return RollingPart::moment(s); }
+  /// Stored energy of each spring, J: a query on the state (Eq. 14 plus the rolling spring).
+  T normal_energy(const State& s) const noexcept { return normal_.energy(s, coupling(s)); }
+  T shear_energy(const State& s) const noexcept { return tangential_.energy(s, coupling(s)); }
+  T rolling_energy(const State& s) const noexcept { return rolling_.energy(s, coupling(s)); }
+  T stored_energy(const State& s) const noexcept {
+    const Coupling<T> c = coupling(s);
+    return normal_.energy(s, c) + tangential_.energy(s, c) + rolling_.energy(s, c);
+  }
+
+  T normal_force(const State& s) const noexcept { return normal_.force(s); }
+  T shear_force(const State& s) const noexcept { return tangential_.force(s); }
+  T moment(const State& s) const noexcept { return rolling_.force(s); }
+
+  /// The springs' stiffnesses in the state `s` (a fresh State{} for a linear law): K_n, K_s, K_r.
+  T normal_stiffness(const State& s = {}) const noexcept { return coupling(s).kn; }
+  T shear_stiffness(const State& s = {}) const noexcept { return tangential_.stiffness(s, coupling(s)); }
+  T rolling_stiffness(const State& s = {}) const noexcept { return rolling_.stiffness(s, coupling(s)); }
 
   const NormalPart& normal() const noexcept { return normal_; }
   const TangentialPart& tangential() const noexcept { return tangential_; }
   const RollingPart& rolling() const noexcept { return rolling_; }
+  const DampingPart& damping() const noexcept { return damping_; }
 
  private:
-  /// The bonded path: trial forces with the bond intact, then the three criteria in the
-  /// order tension, shear, rolling; the first one met breaks the whole bond.
-  template <class Ledger>
-  Response<T> bonded_update(State& s, const Increment<T>& in, const StepContext<T>& step,
-                            Ledger& ledger) const noexcept {
-    const T strength = step.bond_strength;
-    const T fn = normal_.force(in.overlap, NormalPart::bonded);
-    const T fn_positive = detail::positive_part(fn);
-    T fs;
-    T slip = T(0);
-    if constexpr (TangentialPart::bonded) {
-      fs = tangential_.trial(s, in.d_shear);
+  /// One spring of a slot: its trial, then, unless its own bond holds it, its limit (the divider,
+  /// slider or roller). `dissipated` is the return map's work; `damage` the trial's (Eq. 9 only).
+  template <bool Intact, class Part>
+  static T spring(const Part& part, State& s, const Increment<T>& in, const Coupling<T>& c, T& damage,
+                  T& dissipated) noexcept {
+    const T trial = part.trial(s, in, c, damage);
+    if constexpr (Intact && Part::bonded) {
+      dissipated = T(0);
+      return trial;
     } else {
-      fs = tangential_.slide(s, tangential_.trial(s, in.d_shear), fn_positive, slip);
+      return part.return_map(s, trial, c, dissipated);
     }
-    T m;
-    T roll = T(0);
-    if constexpr (RollingPart::bonded) {
-      m = rolling_.bonded_trial(s, in.d_rotation, fn, strength, roll);
-    } else {
-      m = rolling_.roll(s, rolling_.trial(s, in.d_rotation), fn_positive, roll);
-    }
+  }
+
+  /// The three springs in the order normal, tangential, rolling (each sees the normal force and
+  /// stiffness of this step); with the bond intact, the criteria in the order tension, shear,
+  /// rolling: the first one met breaks the whole bond.
+  template <bool Intact, class Ledger>
+  Response<T> step_springs(State& s, const Increment<T>& in, Coupling<T>& c, Ledger& ledger) const noexcept {
+    T normal_damage, unused;
+    const T fn = spring<Intact>(normal_, s, in, c, normal_damage, unused);
+    normal_.store(s, fn);
+    c.fn = fn;
+    c.kn = normal_.stiffness(s, c);
+    c.kn_inverse = normal_.compliance(s, c);
+    T shear_damage, slip;
+    const T fs = spring<Intact>(tangential_, s, in, c, shear_damage, slip);
+    T rolling_damage, roll;
+    const T m = spring<Intact>(rolling_, s, in, c, rolling_damage, roll);
     Failure broke = Failure::none;
-    if (normal_.breaks(fn, strength)) {
-      broke = Failure::tension;
-    } else if (tangential_.breaks(fs)) {
-      broke = Failure::shear;
-    } else if constexpr (RollingPart::bonded) {
-      if (rolling_.breaks(s, m, fn, strength)) broke = Failure::rolling;
-    }
-    // Tally only what can be non-zero: an intact bonded spring does not slip, and Eq. 11 does not
-    // soften. Adding a known zero is not free: the sum stays a serial chain through every contact.
-    if constexpr (Ledger::enabled) {
-      if constexpr (!TangentialPart::bonded) ledger.slip += slip;
-      if constexpr (RollingPart::bonded) {
-        if (roll > T(0)) {
-          ledger.bond[int(Failure::rolling)] += roll;  // Eq. 9 softening is bond damage
-        } else if (roll < T(0)) {
-          ledger.exchange -= roll;  // Eq. 9's envelope lifted by F_n or R_nb at fixed rotation
-        }
-      } else {
-        ledger.rolling += roll;
+    if constexpr (Intact) {
+      if (normal_.breaks(s, fn, c)) {
+        broke = Failure::tension;
+      } else if (tangential_.breaks(s, fs, c)) {
+        broke = Failure::shear;
+      } else if (rolling_.breaks(s, m, c)) {
+        broke = Failure::rolling;
       }
     }
-    s.fn = fn;
+    // Tally only what can be non-zero: an intact bonded spring does not slip. Adding a known zero
+    // is not free: the sum stays a serial chain through every contact.
+    if constexpr (Ledger::enabled) {
+      if constexpr (!(Intact && TangentialPart::bonded)) ledger.slip += slip;
+      if constexpr (!(Intact && RollingPart::bonded)) ledger.rolling += roll;
+      book_damage(ledger, Failure::tension, normal_damage);
+      book_damage(ledger, Failure::shear, shear_damage);
+      book_damage(ledger, Failure::rolling, rolling_damage);  // Eq. 9 softening
+    }
     tangential_.store(s, fs);
     rolling_.store(s, m);
-    if (broke != Failure::none) break_bond(s, broke, ledger);
-    return {s.fn, shear_force(s), moment(s), broke};
+    if constexpr (Intact) {
+      if (broke != Failure::none) break_bond(s, broke, ledger);
+    }
+    return {normal_force(s), shear_force(s), moment(s), broke};
+  }
+
+  /// A trial's damage is bond damage of the slot's mode; a negative one is energy the spring gained
+  /// without work (Eq. 9's envelope lifted by F_n, K_n or R_nb at fixed rotation). A constant zero
+  /// (every part but Eq. 9) compiles to nothing.
+  template <class Ledger>
+  static void book_damage(Ledger& ledger, Failure mode, T damage) noexcept {
+    if (damage > T(0)) {
+      ledger.bond[int(mode)] += damage;
+    } else if (damage < T(0)) {
+      ledger.exchange -= damage;
+    }
   }
 
   /// At the break: the divider, the slider and the roller take over at once; the stored
@@ -155,40 +219,29 @@ class ContactLaw {
     [[maybe_unused]] const T before = stored_energy(s);
     s.bonded = false;
     s.failure = broke;
-    s.fn = std::max(s.fn, T(0));
     T unused;
-    tangential_.store(s, tangential_.slide(s, shear_force(s), s.fn, unused));
-    rolling_.store(s, rolling_.roll(s, moment(s), s.fn, unused));
+    Coupling<T> c = coupling(s);
+    normal_.store(s, normal_.return_map(s, normal_force(s), c, unused));
+    c = coupling(s);
+    tangential_.store(s, tangential_.return_map(s, shear_force(s), c, unused));
+    rolling_.store(s, rolling_.return_map(s, moment(s), c, unused));
     if constexpr (Ledger::enabled) ledger.bond[int(broke)] += before - stored_energy(s);
   }
 
   template <class Ledger>
-  Response<T> unbonded_update(State& s, const Increment<T>& in, Ledger& ledger) const noexcept {
-    const T fn = normal_.force(in.overlap, false);
-    T slip;
-    const T fs = tangential_.slide(s, tangential_.trial(s, in.d_shear), fn, slip);
-    T roll;
-    const T m = rolling_.roll(s, rolling_.trial(s, in.d_rotation), fn, roll);
-    if constexpr (Ledger::enabled) {
-      ledger.slip += slip;
-      ledger.rolling += roll;
-    }
-    s.fn = fn;
-    tangential_.store(s, fs);
-    rolling_.store(s, m);
-    return {fn, fs, m, Failure::none};
-  }
-
-  template <class Ledger>
-  Response<T> damp(Response<T>& r, const State& s, const Increment<T>& in, const StepContext<T>& step,
+  Response<T> damp(Response<T>& r, const State& s, const Increment<T>& in, const StepContext<T>& step, Coupling<T>& c,
                    Ledger& ledger) const noexcept {
     if constexpr (DampingPart::present) {
-      const bool intact = bonded(s);
-      const T work =
-          damping_.template apply<TangentialPart::present>(r, intact, intact && NormalPart::bonded, in, step);
+      // After a break in this step the dashpots see the unbonded contact.
+      if constexpr (has_bond) {
+        if (r.broke != Failure::none) c = coupling(s, c.bond_strength);
+      }
+      const bool shear_held = c.bonded && TangentialPart::bonded;
+      const T shear_limit = shear_held ? std::numeric_limits<T>::infinity() : tangential_.limit(c);
+      const T work = damping_.apply(r, in, step, c, tangential_.stiffness(s, c), shear_limit);
       if constexpr (Ledger::enabled) ledger.damping += work;
     } else {
-      (void)s, (void)in, (void)step, (void)ledger;
+      (void)s, (void)in, (void)step, (void)c, (void)ledger;
     }
     return r;
   }

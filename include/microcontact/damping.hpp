@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "microcontact/coupling.hpp"
 #include "microcontact/error.hpp"
 #include "microcontact/increment.hpp"
 #include "microcontact/parameters.hpp"
@@ -14,54 +15,51 @@ namespace microcontact {
 template <class T>
 class NoDamping {
  public:
+  using Scalar = T;
   static constexpr bool present = false;
+  static constexpr bool bonded = false;
+  static constexpr const char* name = "none";
   explicit NoDamping(const Parameters<T>&) noexcept {}
 };
 
 /// Linear dashpots in parallel with the springs: F_d = 2 zeta sqrt(m* K) v, normal and
-/// tangential. Unbonded (or with a normal part that carries no tension) the total normal
-/// force is clamped at zero when `damping_no_tension` (the default), and the tangential
-/// total at the Coulomb limit. The dashpots' work, F_d v dt >= 0, is tallied as damping.
+/// tangential, with K the stiffness the normal and tangential parts have in this step.
+/// When the normal part carries no tension the total normal force is clamped at zero if
+/// `damping_no_tension` (the default); the tangential total is held within the tangential
+/// part's own limit (`shear_limit`). The dashpots' work, F_d v dt >= 0, is tallied as damping.
 template <class T>
 class ViscousDamping {
  public:
+  using Scalar = T;
   static constexpr bool present = true;
+  static constexpr bool bonded = false;
+  static constexpr const char* name = "viscous";
 
   explicit ViscousDamping(const Parameters<T>& p)
-      : normal_(T(2) * p.damping_normal * std::sqrt(p.kn)),
-        shear_(T(2) * p.damping_shear * std::sqrt(p.ks)),
-        mu_(p.mu),
+      : two_zeta_normal_(T(2) * p.damping_normal),
+        two_zeta_shear_(T(2) * p.damping_shear),
         no_tension_(p.damping_no_tension) {
     detail::require_non_negative("damping_normal", p.damping_normal);
     detail::require_non_negative("damping_shear", p.damping_shear);
   }
 
   /// Adds the dashpot forces to `r` (spring forces in); returns their dissipation this step, J.
-  template <bool Shear>
-  T apply(Response<T>& r, bool bond_intact, bool tension_allowed, const Increment<T>& in,
-          const StepContext<T>& step) const noexcept {
-    const T sqrt_mass = std::sqrt(in.effective_mass);
-    const T spring_fn = r.fn;
-    T fn = spring_fn + normal_ * sqrt_mass * in.normal_velocity;
-    if (!tension_allowed && no_tension_) fn = std::max(fn, T(0));
-    T power = (fn - spring_fn) * in.normal_velocity;
+  /// `ks` is the tangential stiffness (0 without a tangential part).
+  T apply(Response<T>& r, const Increment<T>& in, const StepContext<T>& step, const Coupling<T>& c, T ks,
+          T shear_limit) const noexcept {
+    T fn = r.fn + two_zeta_normal_ * std::sqrt(in.effective_mass * c.kn) * in.normal_velocity;
+    if (!c.tension && no_tension_) fn = std::max(fn, T(0));
+    T fs = std::clamp(r.fs + two_zeta_shear_ * std::sqrt(in.effective_mass * ks) * in.shear_velocity, -shear_limit,
+                      shear_limit);
+    const T power = (fn - r.fn) * in.normal_velocity + (fs - r.fs) * in.shear_velocity;
     r.fn = fn;
-    if constexpr (Shear) {
-      T fs = r.fs + shear_ * sqrt_mass * in.shear_velocity;
-      if (!bond_intact) {
-        const T limit = mu_ * std::max(spring_fn, T(0));
-        fs = std::clamp(fs, -limit, limit);
-      }
-      power += (fs - r.fs) * in.shear_velocity;
-      r.fs = fs;
-    }
+    r.fs = fs;
     return power * step.dt;
   }
 
  private:
-  T normal_;  ///< 2 zeta_n sqrt(K_n)
-  T shear_;   ///< 2 zeta_s sqrt(K_s)
-  T mu_;
+  T two_zeta_normal_;
+  T two_zeta_shear_;
   bool no_tension_;
 };
 

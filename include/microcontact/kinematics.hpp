@@ -31,12 +31,15 @@ struct Wall {
 };
 
 /// The contact frame and the increment of one step. `normal` points from body i to body j,
-/// the tangent is `normal` turned by +90 degrees; lever arms are the radii.
+/// the tangent is `normal` turned by +90 degrees. The lever arms reach the contact point, the
+/// middle of the overlap: a_i = r_i - u_n / 2, a_j = r_j - u_n / 2, so a_i + a_j is the centre
+/// distance and the kinematics are objective (a rigid rotation of the pair adds no shear, and the
+/// pair's loads have no net moment). PFC uses this point; LAMMPS uses it for the torque.
 template <class T>
 struct ContactGeometry {
   Vector2<T> normal = Vector2<T>(T(1), T(0));
-  T arm_i = T(0);  ///< lever arm of body i, m
-  T arm_j = T(0);  ///< lever arm of body j, m (0 for a wall)
+  T arm_i = T(0);  ///< lever arm of body i, centre to contact point, m
+  T arm_j = T(0);  ///< lever arm of body j, m (0 for a wall: its loads act at the contact point)
   Increment<T> increment;
 };
 
@@ -76,20 +79,31 @@ ContactGeometry<T> disk_disk(const Disk<T>& i, const Disk<T>& j, T dt) noexcept 
   const T distance = d.norm();
   const Vector2<T> n = distance > T(0) ? Vector2<T>(d / distance) : Vector2<T>(T(1), T(0));
   const T mass = i.mass * j.mass / (i.mass + j.mass);
-  return detail::geometry(n, i.radius + j.radius - distance, Vector2<T>(i.velocity - j.velocity), i.radius, j.radius,
-                          i.spin, j.spin, mass, dt);
+  const T overlap = i.radius + j.radius - distance;
+  const T half = T(0.5) * overlap;
+  return detail::geometry(n, overlap, Vector2<T>(i.velocity - j.velocity), i.radius - half, j.radius - half, i.spin,
+                          j.spin, mass, dt);
 }
 
-/// Disk i against a wall (body j): overlap u_n = r - (x - p) . n_wall.
+/// Disk i against a wall (body j): overlap u_n = r - (x - p) . n_wall; the contact point is the
+/// middle of the overlap, as for two disks.
 template <class T>
 ContactGeometry<T> disk_wall(const Disk<T>& i, const Wall<T>& w, T dt) noexcept {
-  const T gap = (i.position - w.point).dot(w.normal);
-  return detail::geometry(Vector2<T>(-w.normal), i.radius - gap, Vector2<T>(i.velocity - w.velocity), i.radius, T(0),
-                          i.spin, T(0), i.mass, dt);
+  const T overlap = i.radius - (i.position - w.point).dot(w.normal);
+  return detail::geometry(Vector2<T>(-w.normal), overlap, Vector2<T>(i.velocity - w.velocity),
+                          i.radius - T(0.5) * overlap, T(0), i.spin, T(0), i.mass, dt);
+}
+
+/// The contact point: where the forces of pair_load act (x_i + a_i n).
+template <class T>
+Vector2<T> contact_point(const Disk<T>& i, const ContactGeometry<T>& g) noexcept {
+  return i.position + g.arm_i * g.normal;
 }
 
 /// The loads of a response on the two bodies: F_i = -F_n n - F_s t,
-/// tau_i = -a_i F_s - M, tau_j = -a_j F_s + M (F_j = -F_i).
+/// tau_i = -a_i F_s - M, tau_j = -a_j F_s + M (F_j = -F_i), with the arms of the geometry, so
+/// that the power of the loads is the power of the increments: no moment and no work appear
+/// from nowhere.
 template <class T>
 PairLoad<T> pair_load(const ContactGeometry<T>& g, const Response<T>& r) noexcept {
   const Vector2<T> t(-g.normal.y(), g.normal.x());

@@ -3,6 +3,7 @@
 
 #include "microcontact/bond_strength.hpp"
 #include "microcontact/contact_law.hpp"
+#include "microcontact/coupling.hpp"
 #include "microcontact/damping.hpp"
 #include "microcontact/error.hpp"
 #include "microcontact/failure.hpp"
@@ -11,6 +12,7 @@
 #include "microcontact/ledger.hpp"
 #include "microcontact/normal.hpp"
 #include "microcontact/parameters.hpp"
+#include "microcontact/part_contract.hpp"
 #include "microcontact/rolling.hpp"
 #include "microcontact/tangential.hpp"
 #include "microcontact/time_step.hpp"

@@ -1,8 +1,10 @@
 /// @brief Normal parts: linear (no tension) and bonded linear, Eq. 1 (docs/laws/normal.md).
 #pragma once
 
+#include "microcontact/coupling.hpp"
 #include "microcontact/elastic_plastic.hpp"
 #include "microcontact/error.hpp"
+#include "microcontact/increment.hpp"
 #include "microcontact/parameters.hpp"
 
 namespace microcontact {
@@ -11,7 +13,10 @@ namespace microcontact {
 template <class T>
 class LinearNormal {
  public:
+  using Scalar = T;
+  static constexpr bool present = true;
   static constexpr bool bonded = false;
+  static constexpr const char* name = "linear";
   struct State {
     T fn = T(0);  ///< normal spring force, N (positive = compression)
   };
@@ -20,14 +25,23 @@ class LinearNormal {
     detail::require_positive("kn", p.kn);
   }
 
-  T stiffness() const noexcept { return kn_; }
-  /// Eq. 1. Tension is carried only while a bond of a bonded normal part is intact.
-  T force(T overlap, bool tension_allowed) const noexcept {
-    const T f = kn_ * overlap;
-    return tension_allowed ? f : detail::positive_part(f);
+  /// Eq. 1, a total formulation: F_n = K_n u_n (negative in tension).
+  T trial(State&, const Increment<T>& in, const Coupling<T>&, T& damage) const noexcept {
+    damage = T(0);
+    return kn_ * in.overlap;
   }
-  static constexpr bool breaks(T, T) noexcept { return false; }
-  T energy(const State& s) const noexcept { return T(0.5) * s.fn * s.fn * inverse_kn_; }
+  /// The divider: no tension without an intact bond. A total spring releases no work here.
+  static T return_map(const State&, T trial, const Coupling<T>&, T& dissipated) noexcept {
+    dissipated = T(0);
+    return detail::positive_part(trial);
+  }
+  static constexpr bool breaks(const State&, T, const Coupling<T>&) noexcept { return false; }
+  static void store(State& s, T fn) noexcept { s.fn = fn; }
+  static T force(const State& s) noexcept { return s.fn; }
+  T stiffness(const State&, const Coupling<T>&) const noexcept { return kn_; }
+  T compliance(const State&, const Coupling<T>&) const noexcept { return inverse_kn_; }
+  T energy(const State& s, const Coupling<T>&) const noexcept { return T(0.5) * s.fn * s.fn * inverse_kn_; }
+  static void mirror(State&) noexcept {}  // F_n does not depend on which body is i
 
  private:
   T kn_;
@@ -40,8 +54,11 @@ template <class T>
 class BondedNormal : public LinearNormal<T> {
  public:
   static constexpr bool bonded = true;
+  static constexpr const char* name = "bonded";
   using LinearNormal<T>::LinearNormal;
-  static constexpr bool breaks(T fn, T bond_strength) noexcept { return fn < -bond_strength; }
+  static bool breaks(const typename LinearNormal<T>::State&, T fn, const Coupling<T>& c) noexcept {
+    return fn < -c.bond_strength;
+  }
 };
 
 }  // namespace microcontact

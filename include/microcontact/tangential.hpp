@@ -3,8 +3,10 @@
 
 #include <cmath>
 
+#include "microcontact/coupling.hpp"
 #include "microcontact/elastic_plastic.hpp"
 #include "microcontact/error.hpp"
+#include "microcontact/increment.hpp"
 #include "microcontact/parameters.hpp"
 
 namespace microcontact {
@@ -13,20 +15,28 @@ namespace microcontact {
 template <class T>
 class NoTangential {
  public:
+  using Scalar = T;
   static constexpr bool present = false;
   static constexpr bool bonded = false;
+  static constexpr const char* name = "none";
   struct State {};
 
   explicit NoTangential(const Parameters<T>&) noexcept {}
-  static constexpr T trial(const State&, T) noexcept { return T(0); }
-  static constexpr bool breaks(T) noexcept { return false; }
-  static constexpr T slide(const State&, T, T, T& dissipated) noexcept {
+  static constexpr T trial(State&, const Increment<T>&, const Coupling<T>&, T& damage) noexcept {
+    damage = T(0);
+    return T(0);
+  }
+  static constexpr T return_map(const State&, T, const Coupling<T>&, T& dissipated) noexcept {
     dissipated = T(0);
     return T(0);
   }
+  static constexpr bool breaks(const State&, T, const Coupling<T>&) noexcept { return false; }
   static void store(State&, T) noexcept {}
   static constexpr T force(const State&) noexcept { return T(0); }
-  static constexpr T energy(const State&) noexcept { return T(0); }
+  static constexpr T limit(const Coupling<T>&) noexcept { return T(0); }
+  static constexpr T stiffness(const State&, const Coupling<T>&) noexcept { return T(0); }
+  static constexpr T energy(const State&, const Coupling<T>&) noexcept { return T(0); }
+  static void mirror(State&) noexcept {}
 };
 
 /// Incremental spring F_s += K_s du_s (Eq. 2) with the Coulomb slider
@@ -34,8 +44,10 @@ class NoTangential {
 template <class T>
 class CoulombTangential {
  public:
+  using Scalar = T;
   static constexpr bool present = true;
   static constexpr bool bonded = false;
+  static constexpr const char* name = "coulomb";
   struct State {
     T fs = T(0);  ///< tangential spring force, N (the sign of u_s under elastic loading)
   };
@@ -45,17 +57,24 @@ class CoulombTangential {
     detail::require_non_negative("mu", p.mu);
   }
 
-  T stiffness() const noexcept { return ks_; }
   T friction() const noexcept { return mu_; }
-  T trial(const State& s, T d_shear) const noexcept { return s.fs + ks_ * d_shear; }
-  static constexpr bool breaks(T) noexcept { return false; }
-  /// Coulomb return map; `fn` is the (non-negative) normal spring force.
-  T slide(const State& s, T trial, T fn, T& dissipated) const noexcept {
-    return detail::elastic_plastic(s.fs, trial, mu_ * fn, inverse_ks_, dissipated);
+  T trial(State& s, const Increment<T>& in, const Coupling<T>&, T& damage) const noexcept {
+    damage = T(0);
+    return s.fs + ks_ * in.d_shear;
   }
+  /// The Coulomb limit mu max(F_n, 0) of the normal spring force of this step.
+  T limit(const Coupling<T>& c) const noexcept { return mu_ * detail::positive_part(c.fn); }
+  /// The slider's return map.
+  T return_map(const State& s, T trial, const Coupling<T>& c, T& dissipated) const noexcept {
+    return detail::elastic_plastic(s.fs, trial, limit(c), inverse_ks_, dissipated);
+  }
+  static constexpr bool breaks(const State&, T, const Coupling<T>&) noexcept { return false; }
   static void store(State& s, T fs) noexcept { s.fs = fs; }
   static T force(const State& s) noexcept { return s.fs; }
-  T energy(const State& s) const noexcept { return T(0.5) * s.fs * s.fs * inverse_ks_; }
+  T stiffness(const State&, const Coupling<T>&) const noexcept { return ks_; }
+  T energy(const State& s, const Coupling<T>&) const noexcept { return T(0.5) * s.fs * s.fs * inverse_ks_; }
+  /// Swapping i and j turns both n and t by 180 degrees: F_s in the contact frame is unchanged.
+  static void mirror(State&) noexcept {}
 
  private:
   T ks_;
@@ -69,11 +88,14 @@ template <class T>
 class BondedTangential : public CoulombTangential<T> {
  public:
   static constexpr bool bonded = true;
+  static constexpr const char* name = "bonded";
   explicit BondedTangential(const Parameters<T>& p) : CoulombTangential<T>(p), strength_(p.shear_strength) {
     detail::require_non_negative("shear_strength", p.shear_strength);
   }
   T strength() const noexcept { return strength_; }
-  bool breaks(T fs) const noexcept { return std::abs(fs) > strength_; }
+  bool breaks(const typename CoulombTangential<T>::State&, T fs, const Coupling<T>&) const noexcept {
+    return std::abs(fs) > strength_;
+  }
 
  private:
   T strength_;

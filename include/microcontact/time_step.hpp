@@ -45,14 +45,14 @@ T critical_time_step(const Body<T>& i, const Body<T>& j, T kn, T ks, T kr) {
   return T(2) / std::sqrt(omega2);
 }
 
-/// The same for a composed law (reads K_n, K_s and K_r from its parts).
+/// The same for a composed law, with K_n, K_s and K_r of its parts in the state `s` (a fresh
+/// State{} by default; give the stiffest state a scene reaches when the normal stiffness grows
+/// with the overlap).
 template <class Law>
 typename Law::Scalar critical_time_step(const Body<typename Law::Scalar>& i, const Body<typename Law::Scalar>& j,
-                                        const Law& law) {
-  using T = typename Law::Scalar;
-  T ks = T(0);
-  if constexpr (Law::TangentialPart::present) ks = law.tangential().stiffness();
-  return critical_time_step<T>(i, j, law.normal().stiffness(), ks, law.rolling().stiffness());
+                                        const Law& law, const typename Law::State& s = {}) {
+  return critical_time_step<typename Law::Scalar>(i, j, law.normal_stiffness(s), law.shear_stiffness(s),
+                                                  law.rolling_stiffness(s));
 }
 
 }  // namespace microcontact

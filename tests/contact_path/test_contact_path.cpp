@@ -296,7 +296,7 @@ TEST_CASE("Eq. 2 and Eq. 15: cyclic_shear: |F_s| <= mu F_n once broken and 4 mu 
 TEST_CASE("Eq. 12: eq12_strain_sweep: R_nb(eps) as printed and the bond breaks where R_nb < -F_n", "[contact_path]") {
   const Table t = run_table("eq12_strain_sweep.csv", "--rnb eq12");
   const double tension = kn * 5e-6;  // the path holds u_n = -5e-6 m
-  // MODEL_NOTES section 3, evaluated by hand (printed there to 5 significant digits).
+  // docs/paper.md, section 3, evaluated by hand (printed there to 5 significant digits).
   const std::map<int, double> by_hand{{0, 10410},     {20, 10466.5},  {50, 10671.3},  {66, 798.7},   {80, 12221.5},
                                       {100, 12869.3}, {120, 14133.5}, {130, 14829.0}, {150, 17134.6}};
   for (const auto& [row, value] : by_hand) {

@@ -13,8 +13,11 @@ constexpr double radius = 1e-3, density = 2650;
 
 // The disk slides through the whole impact when the contact point's speed v_t + r w exceeds the change
 // friction can make, (1 + m r^2 / I) mu dv_n = 3 mu dv_n. Sliding at every step, the slider holds
-// F_s = mu F_n exactly (Eq. 2 with the Coulomb limit), so the impulses are in the ratio mu to round-off:
-//   dv_t = -mu dv_n,  d omega = -r mu m dv_n / I = -2 mu dv_n / r   (I = m r^2 / 2).
+// F_s = mu F_n exactly (Eq. 2 with the Coulomb limit), so the impulses are in the ratio mu to round-off,
+// dv_t = -mu dv_n. The shear force acts at the contact point, the middle of the overlap, arm r - u_n / 2:
+//   I d omega = -mu (r J_n - 1/2 int u_n F_n dt),  J_n = m dv_n = 2 m v,  int u_n F_n dt = pi m v^2 / (2 w0)
+// for the undamped linear impact u_n = (v / w0) sin(w0 t), w0^2 = K_n / m; so with I = m r^2 / 2
+//   d omega = -(2 mu dv_n / r) (1 - pi v / (8 w0 r)),  a correction of 1.4e-4 here.
 TEST_CASE("Eq. 2: sliding oblique impact on a wall, tangential impulse = mu x normal impulse", "[wall][eq2]") {
   Parameters<double> p;
   p.mu = 0.3;
@@ -34,7 +37,8 @@ TEST_CASE("Eq. 2: sliding oblique impact on a wall, tangential impulse = mu x no
   REQUIRE(dvn > 0);
   CHECK(d.vx[0] + radius * d.spin[0] > 0);  // still sliding at the end
   CHECK_THAT(dvt, WithinRel(-p.mu * dvn, 1e-9));
-  CHECK_THAT(d.spin[0], WithinRel(-2 * p.mu * dvn / radius, 1e-9));
+  const double w0 = std::sqrt(p.kn / d.mass[0]), pi = 3.14159265358979323846;
+  CHECK_THAT(d.spin[0], WithinRel(-2 * p.mu * dvn / radius * (1 - pi * vn / (8 * w0 * radius)), 1e-6));
   const dem2d::Energy e = world.energy();
   CHECK(e.slip > 0);
   CHECK(std::abs(e.residual()) <= p.kn * std::pow((vn + vt) * world.time_step(), 2) / 4);

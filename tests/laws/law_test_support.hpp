@@ -15,6 +15,18 @@ namespace law_test {
 
 using namespace microcontact;
 
+/// What a part sees of the others (Coupling) for a linear normal spring of stiffness kn at force fn.
+template <class T>
+Coupling<T> coupling(T fn, T bond_strength, T kn = T(6.2e8), bool bonded = true) {
+  Coupling<T> c;
+  c.fn = fn;
+  c.kn = kn;
+  c.kn_inverse = T(1) / kn;
+  c.bond_strength = bond_strength;
+  c.bonded = bonded;
+  return c;
+}
+
 /// One point of a path: the cumulative relative motion since the bond was installed.
 template <class T>
 struct PathPoint {

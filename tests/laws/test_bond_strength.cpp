@@ -28,7 +28,7 @@ std::pair<double, double> pole(double lo, double hi) {
 bool within_clamp(double r) { return std::isfinite(r) && r >= 0.0 && r <= 2 * 10410.0; }
 }  // namespace
 
-TEST_CASE("Eq. 12: raw() reproduces the hand-evaluated table of MODEL_NOTES section 3 to the printed digits",
+TEST_CASE("Eq. 12: raw() reproduces the hand-evaluated table of docs/paper.md section 3 to the printed digits",
           "[eq12][bond_strength]") {
   // strain, R_nb (N) as printed, half a unit of the last printed digit
   const struct {

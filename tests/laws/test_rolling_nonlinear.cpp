@@ -42,12 +42,12 @@ DrivenContact<BondedNonlinearContactd> contact(const Parameters<double>& p = sma
 TEST_CASE("Eq. 9: continuous at theta_0 (theta_0 K_n B^2 / 12 = M_0)", "[rolling][eq9]") {
   const NonlinearRolling<double> rolling{Parameters<double>{}};
   for (double fn : {0.0, 6200.0, -3000.0, 2e4}) {
-    const double t0 = rolling.theta0(fn, strength);
+    const double t0 = rolling.theta0(law_test::coupling(fn, strength));
     const double m0 = width * (strength + fn) / 6;
     CHECK_THAT(t0, WithinRel(theta0(fn), 1e-15));
     CHECK_THAT(kr * t0, WithinRel(m0, 1e-15));
-    CHECK_THAT(rolling.envelope(t0 * (1 - 1e-12), fn, strength), WithinRel(m0, 1e-11));
-    CHECK_THAT(rolling.envelope(t0 * (1 + 1e-12), fn, strength), WithinRel(m0, 1e-11));
+    CHECK_THAT(rolling.envelope(t0 * (1 - 1e-12), law_test::coupling(fn, strength)), WithinRel(m0, 1e-11));
+    CHECK_THAT(rolling.envelope(t0 * (1 + 1e-12), law_test::coupling(fn, strength)), WithinRel(m0, 1e-11));
   }
 }
 

@@ -18,10 +18,12 @@ TEST_CASE("Eq. 4: the rolling stiffness is K_r = K_n B^2 / 12", "[rolling][eq4]"
   Parameters<double> p;
   p.kn = 3.3e7;
   p.width = 2.5e-3;
-  CHECK_THAT(PlasticRolling<double>(p).stiffness(), WithinRel(3.3e7 * 2.5e-3 * 2.5e-3 / 12, 1e-15));
-  CHECK_THAT(SimplifiedRolling<double>(p).stiffness(), WithinRel(3.3e7 * 2.5e-3 * 2.5e-3 / 12, 1e-15));
-  CHECK_THAT(NonlinearRolling<double>(p).stiffness(), WithinRel(3.3e7 * 2.5e-3 * 2.5e-3 / 12, 1e-15));
-  CHECK(NoRolling<double>(p).stiffness() == 0.0);
+  const double expected = 3.3e7 * 2.5e-3 * 2.5e-3 / 12;
+  CHECK_THAT((ContactLaw<double, LinearNormal, CoulombTangential, PlasticRolling>(p).rolling_stiffness()),
+             WithinRel(expected, 1e-15));
+  CHECK_THAT(BondedContactd(p).rolling_stiffness(), WithinRel(expected, 1e-15));
+  CHECK_THAT(BondedNonlinearContactd(p).rolling_stiffness(), WithinRel(expected, 1e-15));
+  CHECK(FrictionalContactd(p).rolling_stiffness() == 0.0);
 }
 
 TEST_CASE(

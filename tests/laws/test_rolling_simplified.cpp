@@ -52,11 +52,11 @@ TEST_CASE("Eq. 11: the rolling break needs |M| strictly above (sqrt3 R_nb + F_n)
   const SimplifiedRolling<double> rolling{Parameters<double>{}};
   const double limit = (width / 6) * (sqrt3 * strength + fn);  // evaluated as the law does
   SimplifiedRolling<double>::State s{};
-  CHECK_FALSE(rolling.breaks(s, limit, fn, strength));
-  CHECK_FALSE(rolling.breaks(s, -limit, fn, strength));
-  CHECK(rolling.breaks(s, std::nextafter(limit, 2 * limit), fn, strength));
-  CHECK(rolling.breaks(s, -std::nextafter(limit, 2 * limit), fn, strength));
+  CHECK_FALSE(rolling.breaks(s, limit, law_test::coupling(fn, strength)));
+  CHECK_FALSE(rolling.breaks(s, -limit, law_test::coupling(fn, strength)));
+  CHECK(rolling.breaks(s, std::nextafter(limit, 2 * limit), law_test::coupling(fn, strength)));
+  CHECK(rolling.breaks(s, -std::nextafter(limit, 2 * limit), law_test::coupling(fn, strength)));
   const double plastic_limit = (width / 6) * fn;  // with R_nb = 0 the criterion is the Eq. 8 limit
-  CHECK_FALSE(rolling.breaks(s, plastic_limit, fn, 0.0));
-  CHECK(rolling.breaks(s, std::nextafter(plastic_limit, 2 * plastic_limit), fn, 0.0));
+  CHECK_FALSE(rolling.breaks(s, plastic_limit, law_test::coupling(fn, 0.0)));
+  CHECK(rolling.breaks(s, std::nextafter(plastic_limit, 2 * plastic_limit), law_test::coupling(fn, 0.0)));
 }

@@ -59,7 +59,7 @@ void check_random_path(const Law& law, const Parameters<double>& p, double bond_
 
     INFO("seed " << seed << ", step " << n << ", kn " << p.kn << ", ks " << p.ks << ", B " << p.width << ", mu " << p.mu
                  << ", R_nb " << bond_strength << ", R_tb " << p.shear_strength);
-    const double fn = Law::normal_force(s), fs = Law::shear_force(s), m = Law::moment(s);
+    const double fn = law.normal_force(s), fs = law.shear_force(s), m = law.moment(s);
     REQUIRE(std::isfinite(fn));
     REQUIRE(std::isfinite(fs));
     REQUIRE(std::isfinite(m));
@@ -110,7 +110,7 @@ void check_extremes_grid(const std::vector<double>& strengths, int steps) {
             }
 }
 
-/// Eq. 12 at and beside its zeros and poles (MODEL_NOTES section 3), and outside its range.
+/// Eq. 12 at and beside its zeros and poles (docs/paper.md, section 3), and outside its range.
 std::vector<double> eq12_strains() {
   std::vector<double> strains{0.0, 0.15, 0.2, 0.25, 1.0, -0.0665038, -1e300, 1e300};
   for (double centre : {0.0660354, 0.0665038, 0.1241274, 0.1241483})

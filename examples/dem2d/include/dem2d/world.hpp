@@ -185,9 +185,9 @@ class World {
   void reset_energy();
 
  private:
-  template <class Law, class State>
-  static bool idle(const State& s) noexcept {
-    return !Law::bonded(s) && Law::normal_force(s) == 0 && Law::shear_force(s) == 0 && Law::moment(s) == 0;
+  template <class Law>
+  static bool idle(const Law& law, const typename Law::State& s) noexcept {
+    return !law.bonded(s) && law.normal_force(s) == 0 && law.shear_force(s) == 0 && law.moment(s) == 0;
   }
   microcontact::Disk<T> disk(std::size_t i) const noexcept {
     microcontact::Disk<T> d;
@@ -277,7 +277,7 @@ typename World<P, W, L>::Loads World<P, W, L>::apply(const Law& law, typename La
   const microcontact::Response<T> r = law.update(s, g.increment, context_, ledger_);
   if (r.broke != microcontact::Failure::none) {
     ++failures_[int(r.broke)];
-    const Vector2<T> at = Vector2<T>(p.x[i], p.y[i]) + g.normal * (g.arm_i - T(0.5) * g.increment.overlap);
+    const Vector2<T> at = Vector2<T>(p.x[i], p.y[i]) + g.normal * g.arm_i;  // the contact point
     cracks_.push_back({at.x(), at.y(), r.broke, steps_});
   }
   Loads loads;
@@ -287,7 +287,7 @@ typename World<P, W, L>::Loads World<P, W, L>::apply(const Law& law, typename La
   p.torque[i] += loads.total.torque_i;
   if constexpr (tally_dashpots) {
     if constexpr (Law::DampingPart::present) {
-      const microcontact::Response<T> dashpot{r.fn - Law::normal_force(s), r.fs - Law::shear_force(s), T(0),
+      const microcontact::Response<T> dashpot{r.fn - law.normal_force(s), r.fs - law.shear_force(s), T(0),
                                               microcontact::Failure::none};
       loads.dashpot = microcontact::pair_load(g, dashpot);
       dashpot_fx_[i] += loads.dashpot.force_i.x();
@@ -306,7 +306,7 @@ DEM2D_FLATTEN void World<P, W, L>::pair_forces() {
   for (auto& c : pairs_.contacts()) {
     const std::size_t i = c.i, j = c.j;
     const T dx = p.x[j] - p.x[i], dy = p.y[j] - p.y[i], reach = p.radius[i] + p.radius[j];
-    if (dx * dx + dy * dy >= reach * reach && idle<P>(c.state)) continue;
+    if (dx * dx + dy * dy >= reach * reach && idle(pair_law_, c.state)) continue;
     const Loads loads = apply(pair_law_, c.state, microcontact::disk_disk(disk(i), disk(j), dt), i);
     p.fx[j] -= loads.total.force_i.x();
     p.fy[j] -= loads.total.force_i.y();
@@ -327,13 +327,13 @@ void World<P, W, L>::wall_forces() {
     const std::size_t i = c.i, w = c.j;
     RigidWall<T>& wall = walls_[w];
     const T gap = (Vector2<T>(p.x[i], p.y[i]) - wall.point).dot(wall.normal);
-    if (gap >= p.radius[i] && idle<W>(c.state)) continue;
+    if (gap >= p.radius[i] && idle(wall_law_, c.state)) continue;
     const microcontact::ContactGeometry<T> g = microcontact::disk_wall(disk(i), wall.kinematic(moved_velocity_[w]), dt);
     const Loads loads = apply(wall_law_, c.state, g, i);
     wall.force -= loads.total.force_i;
     if constexpr (W::DampingPart::present) {
-      const microcontact::Response<T> spring{W::normal_force(c.state), W::shear_force(c.state), W::moment(c.state),
-                                             microcontact::Failure::none};
+      const microcontact::Response<T> spring{wall_law_.normal_force(c.state), wall_law_.shear_force(c.state),
+                                             wall_law_.moment(c.state), microcontact::Failure::none};
       wall.spring_force -= microcontact::pair_load(g, spring).force_i;
     } else {
       wall.spring_force -= loads.total.force_i;
@@ -352,7 +352,7 @@ void World<P, W, L>::move_walls(T dt) {
     if (wall.servo.active) {
       const Servo<T>& s = wall.servo;
       const T area = wall_length(w) * settings_.thickness;
-      const T gain = s.relaxation * area / (wall_law_.normal().stiffness() * T(std::max(wall.contacts, 1)) * dt);
+      const T gain = s.relaxation * area / (wall_law_.normal_stiffness() * T(std::max(wall.contacts, 1)) * dt);
       const T speed = std::clamp(gain * (wall.spring_stress(wall_length(w), settings_.thickness) - s.target_stress),
                                  -s.max_speed, s.max_speed);
       wall.velocity += -wall.normal * (speed + wall.velocity.dot(wall.normal));
@@ -464,9 +464,9 @@ template <class P, class W, class L>
 std::vector<int> World<P, W, L>::coordination() const {
   std::vector<int> count(particles_.size(), 0);
   for (const auto& c : pairs_.contacts())
-    if (P::bonded(c.state) || P::normal_force(c.state) != T(0)) ++count[c.i], ++count[c.j];
+    if (P::bonded(c.state) || pair_law_.normal_force(c.state) != T(0)) ++count[c.i], ++count[c.j];
   for (const auto& c : wall_contacts_.contacts())
-    if (W::bonded(c.state) || W::normal_force(c.state) != T(0)) ++count[c.i];
+    if (W::bonded(c.state) || wall_law_.normal_force(c.state) != T(0)) ++count[c.i];
   return count;
 }
 

@@ -1,0 +1,58 @@
+// A Hertz normal part written from docs/laws/parts.md alone: F_n = K_h u_n^(3/2), no tension,
+// its stiffness dF_n/du_n = 3/2 K_h sqrt(u_n) grows with the overlap. It proves the contract:
+// the rolling spring, Eq. 9's theta_0 and the dashpot must follow this stiffness.
+#pragma once
+
+#include <cmath>
+
+#include "microcontact/microcontact.hpp"
+
+namespace law_test {
+
+template <class T>
+class HertzNormal {
+ public:
+  using Scalar = T;
+  static constexpr bool present = true;
+  static constexpr bool bonded = false;
+  static constexpr const char* name = "hertz";
+  struct State {
+    T fn = T(0);       ///< normal force, N
+    T overlap = T(0);  ///< u_n of the last step, m
+  };
+
+  /// K_h is Parameters::kn read as N/m^(3/2).
+  explicit HertzNormal(const microcontact::Parameters<T>& p) : kh_(p.kn) {
+    microcontact::detail::require_positive("kn", p.kn);
+  }
+
+  T trial(State& s, const microcontact::Increment<T>& in, const microcontact::Coupling<T>&, T& damage) const noexcept {
+    damage = T(0);
+    s.overlap = in.overlap;
+    return in.overlap > T(0) ? kh_ * in.overlap * std::sqrt(in.overlap) : T(0);
+  }
+  static T return_map(const State&, T trial, const microcontact::Coupling<T>&, T& dissipated) noexcept {
+    dissipated = T(0);
+    return trial;  // never negative
+  }
+  static bool breaks(const State&, T, const microcontact::Coupling<T>&) noexcept { return false; }
+  static void store(State& s, T fn) noexcept { s.fn = fn; }
+  static T force(const State& s) noexcept { return s.fn; }
+  T stiffness(const State& s, const microcontact::Coupling<T>&) const noexcept {
+    return s.overlap > T(0) ? T(1.5) * kh_ * std::sqrt(s.overlap) : T(0);
+  }
+  T compliance(const State& s, const microcontact::Coupling<T>& c) const noexcept {
+    const T k = stiffness(s, c);
+    return k > T(0) ? T(1) / k : T(0);
+  }
+  /// The work of a total spring: 2/5 K_h u_n^(5/2) = 2/5 F_n u_n.
+  static T energy(const State& s, const microcontact::Coupling<T>&) noexcept {
+    return s.overlap > T(0) ? T(0.4) * s.fn * s.overlap : T(0);
+  }
+  static void mirror(State&) noexcept {}
+
+ private:
+  T kh_;
+};
+
+}  // namespace law_test
