@@ -29,6 +29,11 @@ if(MICROCONTACT_SANITIZE)
   target_link_options(microcontact_strict INTERFACE -fsanitize=address,undefined)
 endif()
 
+# The reference integrator dem2d (examples/dem2d) is one target, `dem2d`: the examples, the
+# integrator and stability tests and the benchmarks use it, so it is there when any of them is.
+if(MICROCONTACT_BUILD_EXAMPLES OR MICROCONTACT_BUILD_TESTS OR MICROCONTACT_BUILD_BENCH)
+  add_subdirectory(examples/dem2d)
+endif()
 if(MICROCONTACT_BUILD_EXAMPLES)
   add_subdirectory(examples)
 endif()

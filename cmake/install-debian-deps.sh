@@ -1,7 +1,10 @@
 #!/usr/bin/env bash
 # Installs what microcontact needs on Debian 12, when run as root; otherwise says what to install.
+#   cmake/install-debian-deps.sh           everything: the tests, benchmarks and examples
+#   cmake/install-debian-deps.sh examples  only what ./examples/run.sh needs
 set -euo pipefail
-packages=(cmake ninja-build g++ clang libclang-rt-14-dev libeigen3-dev catch2 libbenchmark-dev)
+packages=(cmake ninja-build g++ libeigen3-dev)
+[[ ${1:-} == examples ]] || packages+=(clang libclang-rt-14-dev catch2 libbenchmark-dev python3)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

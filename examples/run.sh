@@ -4,7 +4,7 @@
 # passed on to `biaxial` (e.g. --quick for a small sample, --help for the options).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
-"$root/cmake/install-debian-deps.sh"
+"$root/cmake/install-debian-deps.sh" examples
 build="$root/build/examples"
 cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release \
   -DMICROCONTACT_BUILD_TESTS=OFF -DMICROCONTACT_BUILD_BENCH=OFF >/dev/null

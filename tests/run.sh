@@ -1,21 +1,60 @@
 #!/usr/bin/env bash
-# Builds everything and runs all tests: g++ and clang++ with -Werror, then AddressSanitizer +
-# UndefinedBehaviorSanitizer. Long sweeps (CTest label "long") run only with --long.
+# Builds and runs the tests. See --help.
 set -euo pipefail
+usage() {
+  cat <<'TEXT'
+usage: ./tests/run.sh [--fast | --long] [--help]
+
+  (none)   what CI runs: g++ and clang++ Release builds of everything with -Wall -Wextra -Werror,
+           a clang++ AddressSanitizer + UndefinedBehaviorSanitizer build of the tests, and every
+           test but the long stability sweeps (CTest label "long")
+  --fast   the edit-compile loop: one g++ Release build and the tests that run in seconds
+           (all but the labels long, install and options)
+  --long   as without options, plus the long stability sweeps
+  --help   this text
+
+On Debian 12 run as root it installs the packages it needs first (cmake/install-debian-deps.sh).
+Build folders: build/gcc-release, build/clang-release, build/sanitize.
+TEXT
+}
+mode=ci
+case ${1:-} in
+  "") ;;
+  --fast | --long) mode=${1#--} ;;
+  --help | -h)
+    usage
+    exit 0
+    ;;
+  *)
+    echo "tests/run.sh: unknown option '$1'" >&2
+    usage >&2
+    exit 2
+    ;;
+esac
+(($# <= 1)) || { echo "tests/run.sh: one option at most" >&2; exit 2; }
+
 root=$(cd "$(dirname "$0")/.." && pwd)
 "$root/cmake/install-debian-deps.sh"
 jobs=$(nproc)
-exclude=(-LE long)
-[[ ${1:-} == --long ]] && exclude=()
 
-run() {  # name, then extra cmake arguments
-  local dir="$root/build/$1"; shift
+run() {  # name, ctest label exclusion, then extra cmake arguments
+  local dir="$root/build/$1" exclude=$2
+  shift 2
   echo "== $(basename "$dir")" >&2
   cmake -S "$root" -B "$dir" -G Ninja "$@" >/dev/null
   cmake --build "$dir" -j "$jobs"
-  ctest --test-dir "$dir" --output-on-failure -j "$jobs" "${exclude[@]}"
+  ctest --test-dir "$dir" --output-on-failure -j "$jobs" ${exclude:+-LE "$exclude"}
 }
 
-run gcc-release -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=g++
-run clang-release -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=clang++
-run sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ -DMICROCONTACT_SANITIZE=ON
+case $mode in
+  fast) run gcc-release 'long|install|options' -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=g++ ;;
+  ci | long)
+    long='long|'
+    [[ $mode == long ]] && long=''
+    run gcc-release "${long%|}" -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=g++
+    run clang-release "${long}options" -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=clang++
+    # The sanitizers check the code the tests run; the benchmarks and the packaging are checked above.
+    run sanitize "${long}install|options" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
+      -DMICROCONTACT_SANITIZE=ON -DMICROCONTACT_BUILD_BENCH=OFF
+    ;;
+esac

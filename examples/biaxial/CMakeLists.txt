@@ -1,3 +1,3 @@
 # examples/biaxial: the paper's biaxial test of section 2.4, end to end (docs/biaxial.md).
 add_executable(biaxial main.cpp)
-target_link_libraries(biaxial PRIVATE dem2d::dem2d microcontact::microcontact microcontact_strict)
+target_link_libraries(biaxial PRIVATE dem2d microcontact::microcontact microcontact_strict)

@@ -14,7 +14,7 @@ struct Parameters {
   T mu = T(0.3);                   ///< friction coefficient, 1
   T shear_strength = T(1e4);       ///< R_tb, tangential bond strength, N (Eq. 2)
   T width = T(4e-4);               ///< B, contact (bond) width, m (Eqs. 3-11)
-  T residual = T(0.01);            ///< Eq. 9: the bond breaks when its moment falls to this fraction of M_0^b
+  T residual = T(1e-4);            ///< Eq. 9: the bond breaks when its share of M_0 falls to this fraction (Eq. 10 to 0.7 %)
   T damping_normal = T(0);         ///< zeta_n, normal damping ratio, 1
   T damping_shear = T(0);          ///< zeta_s, tangential damping ratio, 1
   bool damping_no_tension = true;  ///< unbonded: total normal force (spring + dashpot) >= 0

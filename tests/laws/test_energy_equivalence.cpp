@@ -55,3 +55,22 @@ TEST_CASE(
   CHECK_THAT(dissipated, WithinRel(m0b * theta0b * (1.5 - std::sqrt(residual)), trapezoid + (ratio - 1) * 1e-3));
   CHECK_THAT(dissipated, WithinRel(1.5 * m0b * theta0b, std::sqrt(residual)));  // Eq. 10, to sqrt(residual)
 }
+
+TEST_CASE("Eq. 10 with the default residual: Eqs. 9 and 11 release the same bond energy within 1 % (F_n = 0)",
+          "[rolling][eq9][eq10][eq11]") {
+  // Eq. 9 releases 1.5 - sqrt(residual) of M_0^b theta_0^b, Eq. 11 exactly 1.5: the default residual 1e-4
+  // leaves 0.67 %; the former default 0.01 left 6.7 %.
+  const auto bond_energy = [](auto law_tag) {
+    using Law = decltype(law_tag);
+    DrivenContact<Law> c;
+    c.step.bond_strength = strength;
+    c.move_linearly({0, 0, theta0b}, 1000);
+    while (c.law.bonded(c.state)) c.move_to({0, 0, c.at.rotation * 1.001});
+    return c.ledger.bond[int(Failure::rolling)];
+  };
+  const double simplified = bond_energy(BondedContactd{});
+  const double nonlinear = bond_energy(BondedNonlinearContactd{});
+  CHECK_THAT(simplified, WithinRel(1.5 * m0b * theta0b, 1e-3));
+  CHECK_THAT(nonlinear, WithinRel(simplified, 0.01));
+  CHECK(nonlinear < simplified);
+}

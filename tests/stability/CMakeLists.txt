@@ -9,7 +9,7 @@ add_executable(microcontact_stability_tests
   test_extremes.cpp
 )
 target_include_directories(microcontact_stability_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(microcontact_stability_tests PRIVATE microcontact::microcontact dem2d::dem2d microcontact_strict
+target_link_libraries(microcontact_stability_tests PRIVATE microcontact::microcontact dem2d microcontact_strict
                                                            Catch2::Catch2)
 catch_discover_tests(microcontact_stability_tests TEST_SPEC "~[long]"
                      PROPERTIES FAIL_REGULAR_EXPRESSION "No tests ran" LABELS stability)
