@@ -8,4 +8,5 @@ add_subdirectory(install)       # find_package and add_subdirectory from a consu
 add_subdirectory(integrator)    # the reference 2D integrator: closed-form answers
 add_subdirectory(biaxial)       # the biaxial example end to end (quick mode)
 add_subdirectory(stability)     # numerical stability (long sweeps carry the label "long")
+add_subdirectory(golden)        # stored responses of every composition along the bundled paths
 add_subdirectory(options)       # each build option works on its own
