@@ -225,9 +225,10 @@ inline std::vector<Pair> build_pairs(const Packing& p, double skin) {
   return pairs;
 }
 
-/// Where the tangential force acts on each disk. The library's pair_load uses the radii (ContactGeometry's arms);
-/// LAMMPS's pair granular applies it at the middle of the overlap, r - u_n / 2, though its slip velocity uses r.
-enum class LeverArm { radius, lammps_contact_point };
+/// The contact kinematics. The library's (disk_disk) take the contact point, the middle of the overlap, for the
+/// slip velocity and for the torque (arms r - u_n / 2). LAMMPS's pair granular applies the tangential force there
+/// too, but its slip velocity uses the radii r: a rigidly turning overlapped pair slips at u_n w (not objective).
+enum class Kinematics { library, lammps };
 
 /// The host of the comparison: constant velocities (LAMMPS's fix nve/noforce: x += dt v, v and spin untouched),
 /// one contact state per neighbour pair (reset when the pair does not touch, like LAMMPS's neighbour history),
@@ -235,7 +236,8 @@ enum class LeverArm { radius, lammps_contact_point };
 template <class Law>
 class ForceLoop {
  public:
-  ForceLoop(Packing packing, std::vector<Pair> pairs, const Law& law, double dt, LeverArm arm = LeverArm::radius)
+  ForceLoop(Packing packing, std::vector<Pair> pairs, const Law& law, double dt,
+            Kinematics kinematics = Kinematics::library)
       : disks_(std::move(packing.disks)),
         pairs_(std::move(pairs)),
         states_(pairs_.size()),
@@ -243,7 +245,7 @@ class ForceLoop {
         torque_(disks_.size(), 0.0),
         law_(law),
         dt_(dt),
-        arm_(arm) {
+        kinematics_(kinematics) {
     for (const auto& d : disks_) start_.push_back(d.position);
   }
 
@@ -269,11 +271,11 @@ class ForceLoop {
       }
       ++touching;
       ContactGeometry<double> g = disk_disk(di, dj, dt_);
-      const Response<double> r = law_.update(states_[k], g.increment, step_);
-      if (arm_ == LeverArm::lammps_contact_point) {
-        g.arm_i -= 0.5 * g.increment.overlap;
-        g.arm_j -= 0.5 * g.increment.overlap;
+      if (kinematics_ == Kinematics::lammps) {  // slip velocity with the radii as arms
+        g.increment.shear_velocity += 0.5 * g.increment.overlap * (di.spin + dj.spin);
+        g.increment.d_shear = g.increment.shear_velocity * dt_;
       }
+      const Response<double> r = law_.update(states_[k], g.increment, step_);
       const PairLoad<double> load = pair_load(g, r);
       force_[pair.i] += load.force_i;
       force_[pair.j] -= load.force_i;
@@ -309,7 +311,7 @@ class ForceLoop {
   Law law_;
   StepContext<double> step_{};
   double dt_;
-  LeverArm arm_;
+  Kinematics kinematics_;
   std::size_t contacts_ = 0;
 };
 

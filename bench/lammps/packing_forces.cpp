@@ -121,8 +121,8 @@ int compare_command(const std::string& data, int steps, const std::string& dump)
   }
   const std::vector<DumpRow> lammps = read_dump(dump, packing.disks.size());
   const std::vector<Pair> pairs = build_pairs(packing, scene.skin);
-  for (LeverArm arm : {LeverArm::radius, LeverArm::lammps_contact_point}) {
-    ForceLoop<Law> loop(packing, pairs, Law(scene.law), scene.dt, arm);
+  for (Kinematics kinematics : {Kinematics::library, Kinematics::lammps}) {
+    ForceLoop<Law> loop(packing, pairs, Law(scene.law), scene.dt, kinematics);
     if (steps == 0) loop.compute();    // LAMMPS's run 0: the forces at step 0
     for (int k = 0; k < steps; ++k) {  // LAMMPS's run N: x += dt v, then forces with history update
       loop.advance();
@@ -137,8 +137,8 @@ int compare_command(const std::string& data, int steps, const std::string& dump)
       rolling += std::abs(s.m) >= scene.law.width / 6.0 * s.fn * (1.0 - 1e-12);
     }
     const std::size_t n = packing.disks.size();
-    std::printf("steps %d arm %s contacts %zu sliding %zu rolling_at_limit %zu", steps,
-                arm == LeverArm::radius ? "radius" : "lammps", loop.contacts(), sliding, rolling);
+    std::printf("steps %d kinematics %s contacts %zu sliding %zu rolling_at_limit %zu", steps,
+                kinematics == Kinematics::library ? "library" : "lammps", loop.contacts(), sliding, rolling);
     report(
         "force", n, [&](std::size_t k) { return (loop.force()[k] - lammps[k].force).norm(); },
         [&](std::size_t k) { return lammps[k].force.norm(); });

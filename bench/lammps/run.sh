@@ -92,7 +92,7 @@ print(f"\nPer-round ratio (LAMMPS / microcontact, pair per contact): {fmt(ratios
 print(f"All runs, ns per contact: LAMMPS {fmt(l_contact)}; microcontact {fmt(o_contact)}.")
 print(f"LAMMPS Pair wall time, ns per contact: {fmt(l_contact_wall)} (the machine is shared).")
 print(f"Target (>= 3x faster per contact): {'met' if med(l_contact) / med(o_contact) >= 3 else 'NOT met'}.")
-print("\n| agreement | lever arm of F_s | contacts | sliding | at rolling limit | force max | force rms "
+print("\n| agreement | kinematics (ours) | contacts | sliding | at rolling limit | force max | force rms "
       "| torque max | torque rms |")
 print("|---|---|---|---|---|---|---|---|---|")
 for line in open(f"{out}/agreement.txt"):
@@ -100,7 +100,7 @@ for line in open(f"{out}/agreement.txt"):
     v = dict(zip(w[0::2], w[1::2]))
     case = "static (run 0)" if v["steps"] == "0" else f"after {v['steps']} steps of motion"
     torque = ("0 (both 0)", "0 (both 0)") if v["torque_mean"] == "0" else (v["torque_max_rel"], v["torque_rms_rel"])
-    print(f"| {case} | {'r' if v['arm'] == 'radius' else 'r - u_n/2 (LAMMPS)'} | {v['contacts']} | {v['sliding']} "
+    print(f"| {case} | {'library (objective)' if v['kinematics'] == 'library' else 'slip velocity with arms r (as LAMMPS)'} | {v['contacts']} | {v['sliding']} "
           f"| {v['rolling_at_limit']} | {v['force_max_rel']} | {v['force_rms_rel']} | {torque[0]} | {torque[1]} |")
 print("\nDifferences: max and rms over disks of |ours - LAMMPS| / mean over disks of |LAMMPS|.")
 EOF
