@@ -37,11 +37,12 @@ namespace {
 
 namespace mc = microcontact;
 
-/// The paper's bonded law with each rolling part (Table 3 for the rest).
-template <class T>
-using NoRollingBond = mc::ContactLaw<T, mc::BondedNormal, mc::BondedTangential, mc::NoRolling>;
-template <class T>
-using PlasticRollingBond = mc::ContactLaw<T, mc::BondedNormal, mc::BondedTangential, mc::PlasticRolling>;
+/// The paper's bonded law with a rolling part of microcontact::RollingParts (Table 3 for the rest).
+template <template <class> class Rolling>
+struct BondedWith {
+  template <class T>
+  using law = mc::ContactLaw<T, mc::BondedNormal, mc::BondedTangential, Rolling>;
+};
 
 constexpr double table3_stiffness = 6.2e8;     ///< K_s (and K_n at eta = 1), N/m
 constexpr double table3_shear_strength = 1e4;  ///< R_tb, N
@@ -192,7 +193,7 @@ int run(const Options& o) {
   grading.add("c_u", prep.coefficients.uniformity).add("c_c", prep.coefficients.curvature);
   grading.add("radius_expansion", prep.expansion);
   Json parameters;
-  parameters.add("model", to_string(o.model)).add("rolling", to_string(o.rolling));
+  parameters.add("model", to_string(o.model)).add("rolling", o.rolling);
   parameters.add("kn_n_per_m", double(p.kn)).add("ks_n_per_m", double(p.ks)).add("eta", o.eta).add("mu", o.mu);
   parameters.add("r_tb_n", double(p.shear_strength));
   parameters.add("r_nb", !nonlinear ? "10000 N"
@@ -253,17 +254,8 @@ int with_ledger(const Options& o) {
 
 template <class T>
 int with_scalar(const Options& o) {
-  switch (o.rolling) {
-    case RollingLaw::none:
-      return with_ledger<NoRollingBond, T>(o);
-    case RollingLaw::plastic:
-      return with_ledger<PlasticRollingBond, T>(o);
-    case RollingLaw::simplified:
-      return with_ledger<mc::BondedContact, T>(o);
-    case RollingLaw::nonlinear:
-      return with_ledger<mc::BondedNonlinearContact, T>(o);
-  }
-  return 2;
+  return mc::RollingParts::visit(
+      o.rolling, [&](auto part) { return with_ledger<BondedWith<decltype(part)::template part>::template law, T>(o); });
 }
 
 }  // namespace
@@ -274,11 +266,11 @@ int main(int argc, char** argv) {
   try {
     o = biaxial::parse_options(argc, argv);
   } catch (const biaxial::usage_error& e) {
-    std::fprintf(stderr, "biaxial: %s\n%s", e.what(), biaxial::usage_text());
+    std::fprintf(stderr, "biaxial: %s\n%s", e.what(), biaxial::usage_text().c_str());
     return 2;
   }
   if (o.help) {
-    std::fputs(biaxial::usage_text(), stdout);
+    std::fputs(biaxial::usage_text().c_str(), stdout);
     return 0;
   }
   try {

@@ -10,6 +10,8 @@
 #include <utility>
 #include <vector>
 
+#include "microcontact/part_list.hpp"
+
 namespace biaxial {
 
 /// A bad command line: the message names the option. main() exits with status 2.
@@ -18,15 +20,14 @@ struct usage_error : std::runtime_error {
 };
 
 enum class Model { nonlinear, linear };
-enum class RollingLaw { none, plastic, simplified, nonlinear };
 enum class Scalar { float64, float32 };
 enum class Eq12Form { printed, cancelled };
 
 struct Options {
-  Model model = Model::nonlinear;  ///< nonlinear: R_nb from Eq. 12 at the axial strain; linear: 10 kN
-  double eta = 1.0;                ///< K_n / K_s, with K_s held at 620 MN/m
-  double mu = 0.3;                 ///< friction coefficient (Table 3)
-  RollingLaw rolling = RollingLaw::simplified;
+  Model model = Model::nonlinear;      ///< nonlinear: R_nb from Eq. 12 at the axial strain; linear: 10 kN
+  double eta = 1.0;                    ///< K_n / K_s, with K_s held at 620 MN/m
+  double mu = 0.3;                     ///< friction coefficient (Table 3)
+  std::string rolling = "simplified";  ///< a name of microcontact::RollingParts
   int particles = 6000;
   std::uint64_t seed = 1;
   double strain_end = 0.15;
@@ -48,8 +49,10 @@ struct Options {
   double preparation_dt_fraction() const { return prepare_dt_fraction > 0 ? prepare_dt_fraction : dt_fraction; }
 };
 
-inline const char* usage_text() {
-  return "usage: biaxial [--model nonlinear|linear] [--eta X] [--mu X] [--rolling none|plastic|simplified|nonlinear]\n"
+inline std::string usage_text() {
+  return "usage: biaxial [--model nonlinear|linear] [--eta X] [--mu X] [--rolling " +
+         microcontact::RollingParts::names() +
+         "]\n"
          "               [--particles N] [--seed N] [--strain-end X] [--out DIR] [--quick]\n"
          "               [--scalar double|float] [--ledger on|off] [--dt-fraction X] [--width B | --beta X]\n"
          "               [--prepare-dt-fraction X] [--eq12 printed|cancelled]\n"
@@ -106,11 +109,10 @@ inline Options parse_options(int argc, const char* const* argv) {
     } else if (option == "--model") {
       o.model = parse_choice<Model>(option, value(), {{"nonlinear", Model::nonlinear}, {"linear", Model::linear}});
     } else if (option == "--rolling") {
-      o.rolling = parse_choice<RollingLaw>(option, value(),
-                                           {{"none", RollingLaw::none},
-                                            {"plastic", RollingLaw::plastic},
-                                            {"simplified", RollingLaw::simplified},
-                                            {"nonlinear", RollingLaw::nonlinear}});
+      o.rolling = value();
+      if (!microcontact::RollingParts::contains(o.rolling))
+        throw usage_error("option " + option + ": '" + o.rolling + "' must be one of " +
+                          microcontact::RollingParts::names());
     } else if (option == "--scalar") {
       o.scalar = parse_choice<Scalar>(option, value(), {{"double", Scalar::float64}, {"float", Scalar::float32}});
     } else if (option == "--ledger") {
@@ -162,19 +164,6 @@ inline Options parse_options(int argc, const char* const* argv) {
 }
 
 inline const char* to_string(Model m) { return m == Model::linear ? "linear" : "nonlinear"; }
-inline const char* to_string(RollingLaw r) {
-  switch (r) {
-    case RollingLaw::none:
-      return "none";
-    case RollingLaw::plastic:
-      return "plastic";
-    case RollingLaw::simplified:
-      return "simplified";
-    case RollingLaw::nonlinear:
-      return "nonlinear";
-  }
-  return "?";
-}
 inline const char* to_string(Eq12Form f) { return f == Eq12Form::cancelled ? "cancelled" : "printed"; }
 inline const char* to_string(Scalar s) { return s == Scalar::float32 ? "float" : "double"; }
 

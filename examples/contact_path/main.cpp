@@ -59,17 +59,8 @@ template <template <class> class Rolling>
 using BondedLaw = ContactLaw<double, BondedNormal, BondedTangential, Rolling>;
 
 int dispatch(const Options& o, const std::vector<PathRow>& path) {
-  switch (o.rolling) {
-    case contact_path::RollingLaw::none:
-      return run<BondedLaw<NoRolling>>(o, path);
-    case contact_path::RollingLaw::plastic:
-      return run<BondedLaw<PlasticRolling>>(o, path);
-    case contact_path::RollingLaw::nonlinear:
-      return run<BondedLaw<NonlinearRolling>>(o, path);
-    case contact_path::RollingLaw::simplified:
-      break;
-  }
-  return run<BondedLaw<SimplifiedRolling>>(o, path);
+  return RollingParts::visit(o.rolling,
+                             [&](auto part) { return run<BondedLaw<decltype(part)::template part>>(o, path); });
 }
 
 std::vector<PathRow> read_input(const std::string& path) {
@@ -87,7 +78,7 @@ int main(int argc, char** argv) {
   try {
     options = contact_path::parse_options(argc, argv);
     if (options.help) {
-      std::fputs(contact_path::usage(), stdout);
+      std::fputs(contact_path::usage().c_str(), stdout);
       return 0;
     }
     // Every parameter is checked by the library, whichever law runs: the Eq. 9 law reads them all.

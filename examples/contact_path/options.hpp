@@ -5,26 +5,27 @@
 #include <string>
 
 #include "microcontact/parameters.hpp"
+#include "microcontact/part_list.hpp"
 #include "parse.hpp"
 
 namespace contact_path {
-
-enum class RollingLaw { none, plastic, simplified, nonlinear };
 
 /// What the command line asks for. Defaults: An et al. (2018), Table 3, through Parameters.
 struct Options {
   microcontact::Parameters<double> parameters;  ///< --kn --ks --mu --rtb --width
   double bond_strength = 10410.0;               ///< --rnb, N: Eq. 12 at zero strain (Table 3 rounds it to 10 kN)
   bool eq12 = false;                            ///< --rnb eq12: R_nb from Eq. 12 at each row's eps
-  RollingLaw rolling = RollingLaw::simplified;  ///< --rolling, the paper's Eq. 11 by default
+  std::string rolling = "simplified";           ///< --rolling: a name of microcontact::RollingParts (Eq. 11)
   bool unbonded = false;                        ///< --unbonded: the contact starts without a bond
   bool help = false;                            ///< --help / -h
   std::string path = "-";                       ///< the input CSV; "-" is stdin
 };
 
-inline const char* usage() {
+inline std::string usage() {
   return "usage: contact_path [--kn 6.2e8] [--ks 6.2e8] [--mu 0.3] [--rnb 10410 | --rnb eq12] [--rtb 1e4]\n"
-         "                    [--width 4e-4] [--rolling none|plastic|simplified|nonlinear] [--unbonded]\n"
+         "                    [--width 4e-4] [--rolling " +
+         microcontact::RollingParts::names() +
+         "] [--unbonded]\n"
          "                    [PATH.csv | -]\n"
          "Drives one bonded contact along the displacement path in PATH.csv (columns un,us,theta[,eps];\n"
          "stdin if '-' or no path) and prints its response as CSV. See docs/contact_path.md.\n";
@@ -71,18 +72,9 @@ inline Options parse_options(int argc, char** argv) {
       if (!o.eq12 && !parse_number(text, o.bond_strength))
         throw input_error(arg + ": '" + text + "' is neither a number nor 'eq12'");
     } else if (arg == "--rolling") {
-      const std::string text = value();
-      if (text == "none") {
-        o.rolling = RollingLaw::none;
-      } else if (text == "plastic") {
-        o.rolling = RollingLaw::plastic;
-      } else if (text == "simplified") {
-        o.rolling = RollingLaw::simplified;
-      } else if (text == "nonlinear") {
-        o.rolling = RollingLaw::nonlinear;
-      } else {
-        throw input_error(arg + ": '" + text + "' is not one of none|plastic|simplified|nonlinear");
-      }
+      o.rolling = value();
+      if (!microcontact::RollingParts::contains(o.rolling))
+        throw input_error(arg + ": '" + o.rolling + "' is not one of " + microcontact::RollingParts::names());
     } else if (arg == "--unbonded") {
       o.unbonded = true;
     } else if (arg == "--help" || arg == "-h") {

@@ -13,6 +13,7 @@
 #include "microcontact/normal.hpp"
 #include "microcontact/parameters.hpp"
 #include "microcontact/part_contract.hpp"
+#include "microcontact/part_list.hpp"
 #include "microcontact/rolling.hpp"
 #include "microcontact/tangential.hpp"
 #include "microcontact/time_step.hpp"

@@ -25,3 +25,20 @@ set_source_files_properties(test_fast_math.cpp PROPERTIES COMPILE_OPTIONS -ffast
 target_link_libraries(microcontact_law_fast_math_tests
   PRIVATE microcontact::microcontact microcontact_strict Catch2::Catch2WithMain)
 catch_discover_tests(microcontact_law_fast_math_tests PROPERTIES FAIL_REGULAR_EXPRESSION "No tests ran")
+
+# The contract's compile-time messages (docs/laws/parts.md): each build of contract_violation.cpp leaves one
+# member out of a part and must stop with the message that names it; without any left out it compiles.
+foreach(case "LIMIT;missing 'T limit\\(const Coupling<T>&\\) const'"
+             "COMPLIANCE;normal part contract: missing 'T compliance\\(const State&, const Coupling<T>&\\) const'"
+             "MIRROR;missing 'static void mirror\\(State&\\)'")
+  list(GET case 0 member)
+  list(GET case 1 message)
+  string(TOLOWER "${member}" name)
+  add_test(NAME "Parts: the contract names a missing ${name}"
+           COMMAND ${CMAKE_CXX_COMPILER} -std=c++17 -fsyntax-only -DLEAVE_OUT_${member} -I${PROJECT_SOURCE_DIR}/include
+                   ${CMAKE_CURRENT_SOURCE_DIR}/contract_violation.cpp)
+  set_tests_properties("Parts: the contract names a missing ${name}" PROPERTIES PASS_REGULAR_EXPRESSION "${message}")
+endforeach()
+add_test(NAME "Parts: the contract accepts the complete parts"
+         COMMAND ${CMAKE_CXX_COMPILER} -std=c++17 -fsyntax-only -Wall -Wextra -Werror -I${PROJECT_SOURCE_DIR}/include
+                 ${CMAKE_CURRENT_SOURCE_DIR}/contract_violation.cpp)

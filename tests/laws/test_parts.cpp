@@ -162,3 +162,17 @@ TEST_CASE("Parts: State can be copied with memcpy under -Wall -Werror", "[parts]
   CHECK(a.fs == b.fs);
   CHECK(a.m == b.m);
 }
+
+TEST_CASE("Parts: a part is chosen by its name (RollingParts), and an unknown name is refused", "[parts]") {
+  CHECK(RollingParts::names() == "none|plastic|simplified|nonlinear");
+  CHECK(RollingParts::contains("nonlinear"));
+  CHECK_FALSE(RollingParts::contains("Nonlinear"));
+  for (const char* name : {"none", "plastic", "simplified", "nonlinear"}) {
+    const std::string chosen = RollingParts::visit(name, [](auto part) {
+      return ContactLaw<double, BondedNormal, BondedTangential, decltype(part)::template part>::name();
+    });
+    CHECK(chosen == std::string("normal=bonded tangential=bonded rolling=") + name + " damping=none");
+  }
+  CHECK_THROWS_WITH(RollingParts::visit("sideways", [](auto) { return 0; }),
+                    "'sideways' is not one of none|plastic|simplified|nonlinear");
+}
