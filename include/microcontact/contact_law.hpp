@@ -1,6 +1,7 @@
 /// @brief A contact law composed at compile time from its parts, and its per-contact state (docs/laws/README.md).
 #pragma once
 
+#include <cstddef>
 #include <limits>
 #include <string>
 #include <type_traits>
@@ -206,7 +207,7 @@ class ContactLaw {
   template <class Ledger>
   static void book_damage(Ledger& ledger, Failure mode, T damage) noexcept {
     if (damage > T(0)) {
-      ledger.bond[int(mode)] += damage;
+      ledger.bond[std::size_t(mode)] += damage;
     } else if (damage < T(0)) {
       ledger.exchange -= damage;
     }
@@ -225,7 +226,7 @@ class ContactLaw {
     c = coupling(s);
     tangential_.store(s, tangential_.return_map(s, shear_force(s), c, unused));
     rolling_.store(s, rolling_.return_map(s, moment(s), c, unused));
-    if constexpr (Ledger::enabled) ledger.bond[int(broke)] += before - stored_energy(s);
+    if constexpr (Ledger::enabled) ledger.bond[std::size_t(broke)] += before - stored_energy(s);
   }
 
   template <class Ledger>

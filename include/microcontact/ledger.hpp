@@ -36,7 +36,7 @@ struct EnergyLedger {
     rolling += o.rolling;
     damping += o.damping;
     exchange += o.exchange;
-    for (int i = 0; i < failure_mode_count; ++i) bond[i] += o.bond[i];
+    for (std::size_t i = 0; i < bond.size(); ++i) bond[i] += o.bond[i];
     return *this;
   }
 };
