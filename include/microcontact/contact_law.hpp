@@ -1,6 +1,7 @@
 /// @brief A contact law composed at compile time from its parts, and its per-contact state (docs/laws/README.md).
 #pragma once
 
+#include <cmath>
 #include <cstddef>
 #include <limits>
 #include <string>
@@ -8,6 +9,7 @@
 
 #include "microcontact/coupling.hpp"
 #include "microcontact/damping.hpp"
+#include "microcontact/elastic_plastic.hpp"
 #include "microcontact/failure.hpp"
 #include "microcontact/increment.hpp"
 #include "microcontact/ledger.hpp"
@@ -53,7 +55,10 @@ class ContactLaw {
   static_assert(std::is_trivially_copyable_v<State>);
 
   /// Validates the parameters that the parts use; throws invalid_parameter.
-  explicit ContactLaw(const Parameters<T>& p = {}) : normal_(p), tangential_(p), rolling_(p), damping_(p) {}
+  explicit ContactLaw(const Parameters<T>& p = {}) : normal_(p), tangential_(p), rolling_(p), damping_(p) {
+    if constexpr (contract::constant_stiffness<NormalPart>()) kn_root_ = std::sqrt(normal_stiffness());
+    if constexpr (contract::constant_stiffness<TangentialPart>()) ks_root_ = std::sqrt(shear_stiffness());
+  }
 
   /// The parts' names, e.g. "normal=bonded tangential=bonded rolling=simplified damping=none".
   static std::string name() {
@@ -116,6 +121,7 @@ class ContactLaw {
     c.bonded = bonded(s);
     c.tension = NormalPart::bonded && c.bonded;
     c.fn = normal_.force(s);
+    c.fn_compressive = detail::positive_part(c.fn);
     c.kn = normal_.stiffness(s, c);
     c.kn_inverse = normal_.compliance(s, c);
     return c;
@@ -168,6 +174,8 @@ class ContactLaw {
     const T fn = spring<Intact>(normal_, s, in, c, normal_damage, unused);
     normal_.store(s, fn);
     c.fn = fn;
+    // Without a tension-carrying bond the divider has already made fn >= 0.
+    c.fn_compressive = Intact && NormalPart::bonded ? detail::positive_part(fn) : fn;
     c.kn = normal_.stiffness(s, c);
     c.kn_inverse = normal_.compliance(s, c);
     T shear_damage, slip;
@@ -216,7 +224,7 @@ class ContactLaw {
   /// At the break: the divider, the slider and the roller take over at once; the stored
   /// energy this releases is the bond energy of the failure mode.
   template <class Ledger>
-  void break_bond(State& s, Failure broke, Ledger& ledger) const noexcept {
+  [[gnu::cold, gnu::noinline]] void break_bond(State& s, Failure broke, Ledger& ledger) const noexcept {
     [[maybe_unused]] const T before = stored_energy(s);
     s.bonded = false;
     s.failure = broke;
@@ -239,7 +247,10 @@ class ContactLaw {
       }
       const bool shear_held = c.bonded && TangentialPart::bonded;
       const T shear_limit = shear_held ? std::numeric_limits<T>::infinity() : tangential_.limit(c);
-      const T work = damping_.apply(r, in, step, c, tangential_.stiffness(s, c), shear_limit);
+      T kn_root = kn_root_, ks_root = ks_root_;  // taken once when the stiffness is constant
+      if constexpr (!contract::constant_stiffness<NormalPart>()) kn_root = std::sqrt(c.kn);
+      if constexpr (!contract::constant_stiffness<TangentialPart>()) ks_root = std::sqrt(tangential_.stiffness(s, c));
+      const T work = damping_.apply(r, in, step, c, kn_root, ks_root, shear_limit);
       if constexpr (Ledger::enabled) ledger.damping += work;
     } else {
       (void)s, (void)in, (void)step, (void)c, (void)ledger;
@@ -251,6 +262,8 @@ class ContactLaw {
   TangentialPart tangential_;
   RollingPart rolling_;
   DampingPart damping_;
+  T kn_root_ = T(0);  ///< sqrt(K_n), sqrt(N/m), when the normal part's stiffness is constant
+  T ks_root_ = T(0);  ///< sqrt(K_s), likewise for the tangential part
 };
 
 /// The paper's model: bonded normal and tangential parts, simplified rolling (Eq. 11).

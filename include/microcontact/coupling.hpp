@@ -8,12 +8,13 @@ namespace microcontact {
 /// part (say Hertz) carries the rolling spring and the dashpots with it.
 template <class T>
 struct Coupling {
-  T fn = T(0);             ///< normal spring force of this step, N (positive = compression; < 0 only while bonded)
-  T kn = T(0);             ///< normal tangent stiffness dF_n/du_n at this step, N/m
-  T kn_inverse = T(0);     ///< 1 / kn, m/N (the normal part's compliance)
-  T bond_strength = T(0);  ///< R_nb of this step, N (StepContext::bond_strength)
-  bool bonded = false;     ///< the contact's bond is intact at the start of the step
-  bool tension = false;    ///< the normal part may carry tension now (bonded, and a bonded normal part)
+  T fn = T(0);              ///< normal spring force of this step, N (positive = compression; < 0 only while bonded)
+  T fn_compressive = T(0);  ///< max(fn, 0), N: what the unbonded limits (slider, roller) see
+  T kn = T(0);              ///< normal tangent stiffness dF_n/du_n at this step, N/m
+  T kn_inverse = T(0);      ///< 1 / kn, m/N (the normal part's compliance)
+  T bond_strength = T(0);   ///< R_nb of this step, N (StepContext::bond_strength)
+  bool bonded = false;      ///< the contact's bond is intact at the start of the step
+  bool tension = false;     ///< the normal part may carry tension now (bonded, and a bonded normal part)
 };
 
 }  // namespace microcontact

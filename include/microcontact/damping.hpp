@@ -44,13 +44,14 @@ class ViscousDamping {
   }
 
   /// Adds the dashpot forces to `r` (spring forces in); returns their dissipation this step, J.
-  /// `ks` is the tangential stiffness (0 without a tangential part).
-  T apply(Response<T>& r, const Increment<T>& in, const StepContext<T>& step, const Coupling<T>& c, T ks,
-          T shear_limit) const noexcept {
-    T fn = r.fn + two_zeta_normal_ * std::sqrt(in.effective_mass * c.kn) * in.normal_velocity;
+  /// `kn_root`, `ks_root`: square roots of the normal and tangential stiffness of this step
+  /// (ks_root = 0 without a tangential part).
+  T apply(Response<T>& r, const Increment<T>& in, const StepContext<T>& step, const Coupling<T>& c, T kn_root,
+          T ks_root, T shear_limit) const noexcept {
+    const T root_mass = std::sqrt(in.effective_mass);
+    T fn = r.fn + two_zeta_normal_ * root_mass * kn_root * in.normal_velocity;
     if (!c.tension && no_tension_) fn = std::max(fn, T(0));
-    T fs = std::clamp(r.fs + two_zeta_shear_ * std::sqrt(in.effective_mass * ks) * in.shear_velocity, -shear_limit,
-                      shear_limit);
+    T fs = std::clamp(r.fs + two_zeta_shear_ * root_mass * ks_root * in.shear_velocity, -shear_limit, shear_limit);
     const T power = (fn - r.fn) * in.normal_velocity + (fs - r.fs) * in.shear_velocity;
     r.fn = fn;
     r.fs = fs;

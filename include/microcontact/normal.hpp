@@ -16,6 +16,7 @@ class LinearNormal {
   using Scalar = T;
   static constexpr bool present = true;
   static constexpr bool bonded = false;
+  static constexpr bool constant_stiffness = true;
   static constexpr const char* name = "linear";
   struct State {
     T fn = T(0);  ///< normal spring force, N (positive = compression)

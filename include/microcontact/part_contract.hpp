@@ -72,7 +72,8 @@ MICROCONTACT_DETECT(has_mirror, P::mirror(state<P>()))
 MICROCONTACT_DETECT(has_apply, S<P>(std::as_const(part<P>()).apply(std::declval<Response<S<P>>&>(),
                                                                    std::declval<const Increment<S<P>>&>(),
                                                                    std::declval<const StepContext<S<P>>&>(),
-                                                                   coupling<P>(), S<P>(), S<P>())))
+                                                                   coupling<P>(), S<P>(), S<P>(), S<P>())))
+MICROCONTACT_DETECT(has_constant_stiffness, bool(P::constant_stiffness))
 #undef MICROCONTACT_DETECT
 
 /// The members every part has, whatever its slot.
@@ -134,9 +135,21 @@ constexpr bool damping_part() {
   if constexpr (P::present) {
     static_assert(detail::has_apply<P>::value,
                   "damping part contract: missing 'T apply(Response<T>&, const Increment<T>&, const StepContext<T>&, "
-                  "const Coupling<T>&, T ks, T shear_limit) const'");
+                  "const Coupling<T>&, T kn_root, T ks_root, T shear_limit) const'");
   }
   return true;
+}
+
+/// Optional: `static constexpr bool constant_stiffness = true` says that a spring part's stiffness
+/// depends neither on its state nor on the coupling (a linear spring): the law then takes the
+/// dashpots' square roots of it once, at construction. Absent means false.
+template <class P>
+constexpr bool constant_stiffness() {
+  if constexpr (detail::has_constant_stiffness<P>::value) {
+    return P::constant_stiffness;
+  } else {
+    return false;
+  }
 }
 
 }  // namespace microcontact::contract

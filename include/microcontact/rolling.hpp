@@ -66,7 +66,7 @@ class PlasticRolling {
     return s.m + stiffness(s, c) * in.d_rotation;
   }
   /// Eq. 8 limit M_0^r = max(F_n, 0) B / 6.
-  T limit(const Coupling<T>& c) const noexcept { return sixth_width_ * detail::positive_part(c.fn); }
+  T limit(const Coupling<T>& c) const noexcept { return sixth_width_ * c.fn_compressive; }
   /// The roller's return map.
   T return_map(const State& s, T trial, const Coupling<T>& c, T& dissipated) const noexcept {
     return detail::elastic_plastic(s.m, trial, limit(c), compliance(c), dissipated);

@@ -18,6 +18,7 @@ class NoTangential {
   using Scalar = T;
   static constexpr bool present = false;
   static constexpr bool bonded = false;
+  static constexpr bool constant_stiffness = true;
   static constexpr const char* name = "none";
   struct State {};
 
@@ -47,6 +48,7 @@ class CoulombTangential {
   using Scalar = T;
   static constexpr bool present = true;
   static constexpr bool bonded = false;
+  static constexpr bool constant_stiffness = true;
   static constexpr const char* name = "coulomb";
   struct State {
     T fs = T(0);  ///< tangential spring force, N (the sign of u_s under elastic loading)
@@ -63,7 +65,7 @@ class CoulombTangential {
     return s.fs + ks_ * in.d_shear;
   }
   /// The Coulomb limit mu max(F_n, 0) of the normal spring force of this step.
-  T limit(const Coupling<T>& c) const noexcept { return mu_ * detail::positive_part(c.fn); }
+  T limit(const Coupling<T>& c) const noexcept { return mu_ * c.fn_compressive; }
   /// The slider's return map.
   T return_map(const State& s, T trial, const Coupling<T>& c, T& dissipated) const noexcept {
     return detail::elastic_plastic(s.fs, trial, limit(c), inverse_ks_, dissipated);

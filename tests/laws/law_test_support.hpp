@@ -2,6 +2,7 @@
 // and random paths. Nothing here knows a law's internals.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <random>
@@ -20,6 +21,7 @@ template <class T>
 Coupling<T> coupling(T fn, T bond_strength, T kn = T(6.2e8), bool bonded = true) {
   Coupling<T> c;
   c.fn = fn;
+  c.fn_compressive = std::max(fn, T(0));
   c.kn = kn;
   c.kn_inverse = T(1) / kn;
   c.bond_strength = bond_strength;
