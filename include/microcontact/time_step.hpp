@@ -14,7 +14,7 @@ template <class T>
 struct Body {
   T mass = T(0);     ///< kg
   T inertia = T(0);  ///< kg m^2 (a disk: m r^2 / 2)
-  T arm = T(0);      ///< lever arm of the contact, m (the radius; 0 for a wall)
+  T arm = T(0);      ///< lever arm of the contact, m (the radius: an upper bound of r - u_n/2; 0 for a wall)
 
   static Body disk(T mass, T radius) noexcept { return {mass, T(0.5) * mass * radius * radius, radius}; }
   static Body wall() noexcept {
