@@ -1,0 +1,129 @@
+#include "fix_microcontact_history.h"
+
+#include <algorithm>
+#include <string>
+
+#include "atom.h"
+#include "error.h"
+#include "neigh_list.h"
+
+namespace LAMMPS_NS {
+
+FixMicrocontactHistory::FixMicrocontactHistory(LAMMPS* lmp, int narg, char** arg) : Fix(lmp, narg, arg) {
+  if (narg != 5) error->all(FLERR, "Illegal fix microcontact/history command");
+  words_ = std::stoi(arg[3]);
+  partners_ = std::stoi(arg[4]);
+  if (words_ < 1 || partners_ < 1) error->all(FLERR, "Illegal fix microcontact/history command");
+  restart_peratom = 1;
+  create_attribute = 1;
+  stores_ids = 1;
+  maxexchange = 1 + partners_ * (1 + words_);
+  grow_arrays(atom->nmax);
+  atom->add_callback(Atom::GROW);
+  atom->add_callback(Atom::RESTART);
+  std::fill(count_.begin(), count_.end(), 0);
+}
+
+FixMicrocontactHistory::~FixMicrocontactHistory() {
+  atom->delete_callback(id, Atom::GROW);
+  atom->delete_callback(id, Atom::RESTART);
+}
+
+void FixMicrocontactHistory::bind(NeighList* list) {
+  const int nlocal = atom->nlocal;
+  const tagint* tag = atom->tag;
+  const std::size_t w = std::size_t(words_);
+  std::vector<int> count(count_.size(), 0);
+  std::vector<tagint> partner(partner_.size(), 0);
+  std::vector<double> state(state_.size(), 0.0);
+  // A new slot of `owner` for `other`, holding what the atom carried for it; its offset in state.
+  const auto place = [&](int owner, tagint other) {
+    const int k = count[std::size_t(owner)]++;
+    if (k >= partners_) error->one(FLERR, "fix microcontact/history: an atom has more partners than allowed");
+    const std::size_t slot = base(owner) + std::size_t(k);
+    partner[slot] = other;
+    for (std::size_t m = base(owner), end = m + std::size_t(count_[std::size_t(owner)]); m < end; ++m) {
+      if (partner_[m] == other) {
+        std::copy_n(&state_[m * w], w, &state[slot * w]);
+        break;
+      }
+    }
+    return slot * w;
+  };
+  first_.assign(std::size_t(list->inum) + 1, 0);
+  slot_i_.clear();
+  slot_j_.clear();
+  for (int ii = 0; ii < list->inum; ++ii) {
+    const int i = list->ilist[ii];
+    first_[std::size_t(ii)] = slot_i_.size();
+    for (int jj = 0; jj < list->numneigh[i]; ++jj) {
+      const int j = list->firstneigh[i][jj] & NEIGHMASK;
+      slot_i_.push_back(place(i, tag[j]));
+      slot_j_.push_back(j < nlocal ? long(place(j, tag[i])) : -1L);
+    }
+  }
+  first_[std::size_t(list->inum)] = slot_i_.size();
+  count_.swap(count);
+  partner_.swap(partner);
+  state_.swap(state);
+}
+
+void FixMicrocontactHistory::grow_arrays(int nmax) {
+  count_.resize(std::size_t(nmax), 0);
+  partner_.resize(base(nmax), 0);
+  state_.resize(base(nmax) * std::size_t(words_), 0.0);
+}
+
+void FixMicrocontactHistory::copy_arrays(int i, int j, int /*delflag*/) {
+  const std::size_t w = std::size_t(words_);
+  count_[std::size_t(j)] = count_[std::size_t(i)];
+  std::copy_n(&partner_[base(i)], partners_, &partner_[base(j)]);
+  std::copy_n(&state_[base(i) * w], std::size_t(partners_) * w, &state_[base(j) * w]);
+}
+
+void FixMicrocontactHistory::set_arrays(int i) { count_[std::size_t(i)] = 0; }
+
+int FixMicrocontactHistory::pack(int i, double* buf) const {
+  const std::size_t w = std::size_t(words_);
+  int n = 0;
+  buf[n++] = count_[std::size_t(i)];
+  for (std::size_t m = base(i), end = m + std::size_t(count_[std::size_t(i)]); m < end; ++m) {
+    buf[n++] = ubuf(partner_[m]).d;
+    std::copy_n(&state_[m * w], w, buf + n);
+    n += words_;
+  }
+  return n;
+}
+
+int FixMicrocontactHistory::unpack(int i, const double* buf) {
+  const std::size_t w = std::size_t(words_);
+  int n = 0;
+  count_[std::size_t(i)] = int(buf[n++]);
+  for (std::size_t m = base(i), end = m + std::size_t(count_[std::size_t(i)]); m < end; ++m) {
+    partner_[m] = tagint(ubuf(buf[n++]).i);
+    std::copy_n(buf + n, w, &state_[m * w]);
+    n += words_;
+  }
+  return n;
+}
+
+int FixMicrocontactHistory::pack_exchange(int i, double* buf) { return pack(i, buf); }
+int FixMicrocontactHistory::unpack_exchange(int nlocal, double* buf) { return unpack(nlocal, buf); }
+
+// A restart record starts with its own length.
+int FixMicrocontactHistory::pack_restart(int i, double* buf) {
+  const int n = pack(i, buf + 1) + 1;
+  buf[0] = n;
+  return n;
+}
+
+void FixMicrocontactHistory::unpack_restart(int nlocal, int nth) {
+  const double* record = atom->extra[nlocal];
+  for (int k = 0; k < nth; ++k) record += int(record[0]);
+  unpack(nlocal, record + 1);
+}
+
+int FixMicrocontactHistory::size_restart(int i) { return 2 + count_[std::size_t(i)] * (1 + words_); }
+int FixMicrocontactHistory::maxsize_restart() { return 2 + partners_ * (1 + words_); }
+
+}  // namespace LAMMPS_NS

@@ -1,0 +1,137 @@
+/// @brief The force loop of pair_style microcontact for one composition of the laws: the library's kinematics,
+/// update and loads for every pair of LAMMPS's neighbour list (docs/lammps.md).
+#pragma once
+
+#include <cstring>
+#include <memory>
+#include <string>
+
+#include "fix_microcontact_history.h"
+#include "microcontact/microcontact.hpp"
+#include "neigh_list.h"
+
+namespace microcontact::lammps {
+
+/// What one force computation sees of LAMMPS.
+struct Frame {
+  int nlocal = 0;
+  const LAMMPS_NS::tagint* tag = nullptr;
+  double* const* x = nullptr;
+  double* const* v = nullptr;
+  double* const* omega = nullptr;
+  const double* radius = nullptr;
+  const double* rmass = nullptr;
+  double* const* f = nullptr;
+  double* const* torque = nullptr;
+  LAMMPS_NS::NeighList* list = nullptr;
+  LAMMPS_NS::FixMicrocontactHistory* history = nullptr;
+  StepContext<double> step{};
+  bool lammps_slip = false;    ///< LAMMPS's slip velocity (arms r): the comparison with pair granular
+  bool install_bonds = false;  ///< install the bond on every contact that touches now
+};
+
+/// Called for each pair that carries a load: atoms a, b (a has the lower ID), the force on a, a - b.
+struct Tally {
+  virtual void pair(int a, int b, const Vector2<double>& force_a, const Vector2<double>& a_minus_b) = 0;
+};
+
+class Loop {
+ public:
+  virtual ~Loop() = default;
+  virtual int state_words() const noexcept = 0;
+  virtual std::string name() const = 0;
+  virtual void compute(const Frame& frame, Tally* tally) const = 0;
+};
+
+template <class Law>
+class LawLoop final : public Loop {
+ public:
+  using State = typename Law::State;
+  explicit LawLoop(const Parameters<double>& p) : law_(p) {}
+  int state_words() const noexcept override { return int((sizeof(State) + sizeof(double) - 1) / sizeof(double)); }
+  std::string name() const override { return Law::name(); }
+
+  /// Every pair is evaluated with the atom of lower ID as body i, so that its state does not depend on which
+  /// process sees it or in which order; both atoms' copies of the state are kept equal.
+  void compute(const Frame& fr, Tally* tally) const override {
+    const double dt = fr.step.dt;
+    std::size_t pair = 0;
+    for (int ii = 0; ii < fr.list->inum; ++ii) {
+      const int i = fr.list->ilist[ii];
+      const int* neighbours = fr.list->firstneigh[i];
+      for (int jj = 0; jj < fr.list->numneigh[i]; ++jj, ++pair) {
+        const int j = neighbours[jj] & NEIGHMASK;
+        const int a = fr.tag[i] < fr.tag[j] ? i : j;
+        const int b = a == i ? j : i;
+        const Disk<double> da = disk(fr, a), db = disk(fr, b);
+        ContactGeometry<double> g = disk_disk(da, db, dt);
+        double* stored = fr.history->state(pair);
+        double* mirror = fr.history->mirror(pair);
+        State s;
+        std::memcpy(static_cast<void*>(&s), stored, sizeof s);
+        if (g.increment.overlap <= 0.0 && !Law::bonded(s)) {  // apart and unbonded: no force, no history
+          s = State{};
+          save(s, stored, mirror);
+          continue;
+        }
+        if (fr.install_bonds && g.increment.overlap > 0.0) Law::install_bond(s);
+        if (fr.lammps_slip) {  // LAMMPS's slip velocity takes the radii as lever arms
+          g.increment.shear_velocity += 0.5 * g.increment.overlap * (da.spin + db.spin);
+          g.increment.d_shear = g.increment.shear_velocity * dt;
+        }
+        const Response<double> r = law_.update(s, g.increment, fr.step);
+        save(s, stored, mirror);
+        const PairLoad<double> load = pair_load(g, r);
+        if (a < fr.nlocal) add(fr, a, load.force_i, load.torque_i);
+        if (b < fr.nlocal) add(fr, b, -load.force_i, load.torque_j);
+        if (tally) tally->pair(a, b, load.force_i, da.position - db.position);
+      }
+    }
+  }
+
+ private:
+  static Disk<double> disk(const Frame& fr, int k) noexcept {
+    Disk<double> d;
+    d.position = Vector2<double>(fr.x[k][0], fr.x[k][1]);
+    d.velocity = Vector2<double>(fr.v[k][0], fr.v[k][1]);
+    d.spin = fr.omega[k][2];
+    d.radius = fr.radius[k];
+    d.mass = fr.rmass[k];
+    return d;
+  }
+  static void save(const State& s, double* stored, double* mirror) noexcept {
+    std::memcpy(stored, &s, sizeof s);
+    if (mirror) std::memcpy(mirror, &s, sizeof s);
+  }
+  static void add(const Frame& fr, int k, const Vector2<double>& force, double torque) noexcept {
+    fr.f[k][0] += force.x();
+    fr.f[k][1] += force.y();
+    fr.torque[k][2] += torque;
+  }
+  Law law_;
+};
+
+/// The parts a pair_style line may name, slot by slot (the names are the parts' own).
+using NormalParts = PartList<LinearNormal, BondedNormal>;
+using TangentialParts = PartList<NoTangential, CoulombTangential, BondedTangential>;
+using DampingParts = PartList<NoDamping, ViscousDamping>;
+
+/// The loop of the composition named slot by slot; throws std::invalid_argument for an unknown name.
+inline std::unique_ptr<Loop> make_loop(const std::string& normal, const std::string& tangential,
+                                       const std::string& rolling, const std::string& damping,
+                                       const Parameters<double>& p) {
+  using Result = std::unique_ptr<Loop>;
+  return NormalParts::visit(normal, [&](auto n) {
+    return TangentialParts::visit(tangential, [&](auto t) {
+      return RollingParts::visit(rolling, [&](auto r) {
+        return DampingParts::visit(damping, [&](auto d) -> Result {
+          using Law = ContactLaw<double, decltype(n)::template part, decltype(t)::template part,
+                                 decltype(r)::template part, decltype(d)::template part>;
+          return std::make_unique<LawLoop<Law>>(p);
+        });
+      });
+    });
+  });
+}
+
+}  // namespace microcontact::lammps

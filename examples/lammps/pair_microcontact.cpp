@@ -1,0 +1,183 @@
+#include "pair_microcontact.h"
+
+#include <mpi.h>
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "atom.h"
+#include "comm.h"
+#include "domain.h"
+#include "error.h"
+#include "force.h"
+#include "input.h"
+#include "memory.h"
+#include "modify.h"
+#include "neighbor.h"
+#include "update.h"
+#include "variable.h"
+
+namespace LAMMPS_NS {
+
+namespace {
+const char* const history_id = "MICROCONTACT_HISTORY";
+}
+
+PairMicrocontact::PairMicrocontact(LAMMPS* lmp) : Pair(lmp) {
+  single_enable = 0;
+  one_coeff = 1;
+  no_virial_fdotr_compute = 1;  // newton pair off: the ghosts carry no force, so the virial is tallied per pair
+  finitecutflag = 1;
+  strength_ = microcontact::Eq12Strength<double>{}(0.0);
+}
+
+PairMicrocontact::~PairMicrocontact() {
+  if (allocated) {
+    memory->destroy(setflag);
+    memory->destroy(cutsq);
+  }
+}
+
+void PairMicrocontact::settings(int narg, char** arg) {
+  std::string normal = "bonded", tangential = "bonded", rolling = "simplified", damping = "none";
+  microcontact::Parameters<double> p;
+  const auto number = [&](int k) { return utils::numeric(FLERR, arg[k], false, lmp); };
+  for (int k = 0; k < narg; k += 2) {
+    const std::string key = arg[k];
+    if (k + 1 >= narg) error->all(FLERR, "pair_style microcontact: keyword " + key + " needs a value");
+    const std::string value = arg[k + 1];
+    if (key == "normal") normal = value;
+    else if (key == "tangential") tangential = value;
+    else if (key == "rolling") rolling = value;
+    else if (key == "damping") damping = value;
+    else if (key == "kn") p.kn = number(k + 1);
+    else if (key == "ks") p.ks = number(k + 1);
+    else if (key == "mu") p.mu = number(k + 1);
+    else if (key == "rtb") p.shear_strength = number(k + 1);
+    else if (key == "width") p.width = number(k + 1);
+    else if (key == "residual") p.residual = number(k + 1);
+    else if (key == "zeta_n") p.damping_normal = number(k + 1);
+    else if (key == "zeta_s") p.damping_shear = number(k + 1);
+    else if (key == "cutoff") cutoff_ = number(k + 1);
+    else if (key == "partners") partners_ = utils::inumeric(FLERR, arg[k + 1], false, lmp);
+    else if (key == "slip") {
+      if (value != "objective" && value != "lammps") error->all(FLERR, "pair_style microcontact: slip objective|lammps");
+      lammps_slip_ = value == "lammps";
+    } else if (key == "strength") {
+      eq12_ = value == "eq12";
+      if (eq12_) {
+        if (k + 2 >= narg) error->all(FLERR, "pair_style microcontact: strength eq12 v_strain");
+        ++k;
+      }
+      const std::string v = arg[k + 1];
+      strength_variable_.clear();
+      if (v.rfind("v_", 0) == 0) strength_variable_ = v.substr(2);
+      else if (eq12_) error->all(FLERR, "pair_style microcontact: strength eq12 needs a variable v_name");
+      else strength_ = number(k + 1);
+    } else {
+      error->all(FLERR, "pair_style microcontact: unknown keyword " + key);
+    }
+  }
+  if (strength_ < 0.0) error->all(FLERR, "pair_style microcontact: strength must be >= 0");
+  try {
+    loop_ = microcontact::lammps::make_loop(normal, tangential, rolling, damping, p);
+  } catch (const std::exception& e) {
+    error->all(FLERR, std::string("pair_style microcontact: ") + e.what());
+  }
+}
+
+void PairMicrocontact::coeff(int narg, char** arg) {
+  if (narg != 2 || std::string(arg[0]) != "*" || std::string(arg[1]) != "*")
+    error->all(FLERR, "pair_coeff for microcontact: pair_coeff * * (the law is set by pair_style)");
+  if (!allocated) {
+    allocated = 1;
+    const int n = atom->ntypes;
+    memory->create(setflag, n + 1, n + 1, "pair:setflag");
+    memory->create(cutsq, n + 1, n + 1, "pair:cutsq");
+  }
+  for (int i = 1; i <= atom->ntypes; ++i)
+    for (int j = i; j <= atom->ntypes; ++j) setflag[i][j] = 1;
+}
+
+void PairMicrocontact::modify_params(int narg, char** arg) {
+  if (narg == 2 && std::string(arg[0]) == "bond" && std::string(arg[1]) == "install") {
+    install_bonds_ = true;
+    return;
+  }
+  Pair::modify_params(narg, arg);
+}
+
+void PairMicrocontact::init_style() {
+  if (!atom->radius_flag || !atom->rmass_flag || !atom->omega_flag || !atom->torque_flag)
+    error->all(FLERR, "pair_style microcontact requires atom_style sphere");
+  if (domain->dimension != 2) error->all(FLERR, "pair_style microcontact is for 2D disks (dimension 2)");
+  if (force->newton_pair) error->all(FLERR, "pair_style microcontact requires newton pair off");
+  if (!comm->ghost_velocity) error->all(FLERR, "pair_style microcontact requires comm_modify vel yes");
+  if (!strength_variable_.empty()) {
+    const int v = input->variable->find(strength_variable_.c_str());
+    if (v < 0 || !input->variable->equalstyle(v))
+      error->all(FLERR, "pair_style microcontact: " + strength_variable_ + " is not an equal-style variable");
+  }
+  neighbor->request(this, instance_me);
+
+  const int words = loop_->state_words();
+  const int found = modify->find_fix(history_id);
+  if (found < 0) {
+    modify->add_fix(std::string(history_id) + " all microcontact/history " + std::to_string(words) + " " +
+                    std::to_string(partners_));
+    history_ = static_cast<FixMicrocontactHistory*>(modify->fix[modify->find_fix(history_id)]);
+  } else {
+    history_ = static_cast<FixMicrocontactHistory*>(modify->fix[found]);
+  }
+  if (history_->words() != words)
+    error->all(FLERR, "pair_style microcontact: the law changed since its contact history was made");
+
+  double largest = 0.0;
+  for (int i = 0; i < atom->nlocal; ++i) largest = std::max(largest, atom->radius[i]);
+  MPI_Allreduce(&largest, &contact_reach_, 1, MPI_DOUBLE, MPI_MAX, world);
+  contact_reach_ = std::max(2.0 * contact_reach_, cutoff_);
+  if (contact_reach_ <= 0.0) error->all(FLERR, "pair_style microcontact: no disk and no cutoff");
+}
+
+double PairMicrocontact::init_one(int, int) { return contact_reach_; }
+
+double PairMicrocontact::bond_strength() {
+  if (strength_variable_.empty()) return strength_;
+  const double value = input->variable->compute_equal(strength_variable_);
+  if (eq12_) return microcontact::Eq12Strength<double>{}(value);
+  return std::max(0.0, value);
+}
+
+void PairMicrocontact::compute(int eflag, int vflag) {
+  ev_init(eflag, vflag);
+  if (neighbor->ago == 0) history_->bind(list);
+  microcontact::lammps::Frame frame;
+  frame.nlocal = atom->nlocal;
+  frame.tag = atom->tag;
+  frame.x = atom->x;
+  frame.v = atom->v;
+  frame.omega = atom->omega;
+  frame.radius = atom->radius;
+  frame.rmass = atom->rmass;
+  frame.f = atom->f;
+  frame.torque = atom->torque;
+  frame.list = list;
+  frame.history = history_;
+  frame.step = {update->dt, bond_strength()};
+  frame.lammps_slip = lammps_slip_;
+  frame.install_bonds = install_bonds_;
+
+  struct Virial final : microcontact::lammps::Tally {
+    PairMicrocontact* owner;
+    int nlocal;
+    void pair(int a, int b, const microcontact::Vector2<double>& f, const microcontact::Vector2<double>& d) override {
+      owner->ev_tally_xyz(a, b, nlocal, 0, 0.0, 0.0, f.x(), f.y(), 0.0, d.x(), d.y(), 0.0);
+    }
+  } virial;
+  virial.owner = this;
+  virial.nlocal = atom->nlocal;
+  loop_->compute(frame, evflag ? &virial : nullptr);
+  install_bonds_ = false;
+}
+
+}  // namespace LAMMPS_NS

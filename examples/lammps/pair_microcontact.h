@@ -1,0 +1,40 @@
+/// @brief pair_style microcontact: the contact laws of An et al. (2018) for 2D disks in LAMMPS (docs/lammps.md).
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "law_loop.h"
+#include "pair.h"
+
+namespace LAMMPS_NS {
+
+class PairMicrocontact : public Pair {
+ public:
+  explicit PairMicrocontact(LAMMPS* lmp);
+  ~PairMicrocontact() override;
+  static Pair* creator(LAMMPS* lmp) { return new PairMicrocontact(lmp); }
+
+  void settings(int narg, char** arg) override;
+  void coeff(int narg, char** arg) override;
+  void init_style() override;
+  double init_one(int i, int j) override;
+  void modify_params(int narg, char** arg) override;
+  void compute(int eflag, int vflag) override;
+
+ private:
+  double bond_strength();  ///< R_nb of this step, N
+
+  std::unique_ptr<microcontact::lammps::Loop> loop_;
+  FixMicrocontactHistory* history_ = nullptr;
+  bool lammps_slip_ = false;
+  bool install_bonds_ = false;  ///< at the next force computation
+  double strength_ = 0.0;       ///< constant R_nb, N
+  std::string strength_variable_;  ///< or an equal-style variable: R_nb itself, or the strain of Eq. 12
+  bool eq12_ = false;
+  double cutoff_ = 0.0;  ///< largest centre distance of a contact, m (0: twice the largest radius)
+  double contact_reach_ = 0.0;
+  int partners_ = 16;
+};
+
+}  // namespace LAMMPS_NS
