@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs what microcontact needs on Debian 12, when run as root; otherwise says what to install.
-#   cmake/install-debian-deps.sh           everything: the tests, benchmarks and examples
+#   cmake/install-debian-deps.sh           everything: the tests, benchmarks and examples, and the LAMMPS host
+#                                          (examples/lammps/install-deps.sh)
 #   cmake/install-debian-deps.sh examples  only what ./examples/run.sh needs
 set -euo pipefail
 packages=(cmake ninja-build g++ libeigen3-dev)
@@ -9,6 +10,7 @@ missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
+[[ ${1:-} == examples ]] || "$(dirname "$0")/../examples/lammps/install-deps.sh"
 ((${#missing[@]} == 0)) && exit 0
 if [[ $(id -u) -eq 0 ]]; then
   echo "installing: ${missing[*]}" >&2

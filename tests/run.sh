@@ -5,11 +5,12 @@ usage() {
   cat <<'TEXT'
 usage: ./tests/run.sh [--fast | --long] [--help]
 
-  (none)   what CI runs: g++ and clang++ Release builds of everything with -Wall -Wextra -Werror,
+  (none)   what CI runs: g++ and clang++ Release builds of everything with -Wall -Wextra -Werror (the g++
+           build also with the LAMMPS host, examples/lammps, and its tests, CTest label "lammps"),
            a clang++ AddressSanitizer + UndefinedBehaviorSanitizer build of the tests, and every
            test but the long stability sweeps (CTest label "long")
   --fast   the edit-compile loop: one g++ Release build and the tests that run in seconds
-           (all but the labels long, install and options)
+           (all but the labels long, install, options and lammps)
   --long   as without options, plus the long stability sweeps
   --help   this text
 
@@ -47,11 +48,12 @@ run() {  # name, ctest label exclusion, then extra cmake arguments
 }
 
 case $mode in
-  fast) run gcc-release 'long|install|options' -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=g++ ;;
+  fast) run gcc-release 'long|install|options|lammps' -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=g++ \
+    -DMICROCONTACT_BUILD_LAMMPS=ON ;;
   ci | long)
     long='long|'
     [[ $mode == long ]] && long=''
-    run gcc-release "${long%|}" -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=g++
+    run gcc-release "${long%|}" -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=g++ -DMICROCONTACT_BUILD_LAMMPS=ON
     run clang-release "${long}options" -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=clang++
     # The sanitizers check the code the tests run; the benchmarks and the packaging are checked above.
     run sanitize "${long}install|options" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \

@@ -25,7 +25,9 @@ class FixMicrocontactHistory : public Fix {
   /// The state of the jj-th pair of the ii-th atom of the bound list, and, when its second atom is owned here,
   /// the copy that atom carries (nullptr for a ghost: its owner keeps that copy).
   double* state(std::size_t pair) noexcept { return &state_[slot_i_[pair]]; }
-  double* mirror(std::size_t pair) noexcept { return slot_j_[pair] < 0 ? nullptr : &state_[std::size_t(slot_j_[pair])]; }
+  double* mirror(std::size_t pair) noexcept {
+    return slot_j_[pair] < 0 ? nullptr : &state_[std::size_t(slot_j_[pair])];
+  }
   std::size_t first_pair(int ii) const noexcept { return first_[std::size_t(ii)]; }
   int words() const noexcept { return words_; }
 
@@ -44,12 +46,12 @@ class FixMicrocontactHistory : public Fix {
   int unpack(int i, const double* buf);
   std::size_t base(int i) const noexcept { return std::size_t(i) * std::size_t(partners_); }
 
-  int words_;     ///< doubles per state
-  int partners_;  ///< most partners one atom may carry
-  std::vector<int> count_;        ///< per atom: partners carried
-  std::vector<tagint> partner_;   ///< per atom, per partner: its ID
-  std::vector<double> state_;     ///< per atom, per partner: the state
-  std::vector<std::size_t> first_;  ///< per list atom: index of its first pair
+  int words_;                        ///< doubles per state
+  int partners_;                     ///< most partners one atom may carry
+  std::vector<int> count_;           ///< per atom: partners carried
+  std::vector<tagint> partner_;      ///< per atom, per partner: its ID
+  std::vector<double> state_;        ///< per atom, per partner: the state
+  std::vector<std::size_t> first_;   ///< per list atom: index of its first pair
   std::vector<std::size_t> slot_i_;  ///< per pair: offset of the state in state_, in the list's atom i
   std::vector<long> slot_j_;         ///< per pair: offset of the copy in atom j, or -1 for a ghost j
 };

@@ -28,6 +28,7 @@ struct Frame {
   StepContext<double> step{};
   bool lammps_slip = false;    ///< LAMMPS's slip velocity (arms r): the comparison with pair granular
   bool install_bonds = false;  ///< install the bond on every contact that touches now
+  bool setup = false;          ///< LAMMPS's setup: forces of the current state, no increments, no history kept
 };
 
 /// Called for each pair that carries a load: atoms a, b (a has the lower ID), the force on a, a - b.
@@ -74,13 +75,19 @@ class LawLoop final : public Loop {
           save(s, stored, mirror);
           continue;
         }
-        if (fr.install_bonds && g.increment.overlap > 0.0) Law::install_bond(s);
-        if (fr.lammps_slip) {  // LAMMPS's slip velocity takes the radii as lever arms
+        if (fr.install_bonds && g.increment.overlap > 0.0) {
+          Law::install_bond(s);
+          save(s, stored, mirror);
+        }
+        if (fr.setup) {  // as pair granular: the forces of the configuration, the history left as it is
+          g.increment.d_shear = 0.0;
+          g.increment.d_rotation = 0.0;
+        } else if (fr.lammps_slip) {  // LAMMPS's slip velocity takes the radii as lever arms
           g.increment.shear_velocity += 0.5 * g.increment.overlap * (da.spin + db.spin);
           g.increment.d_shear = g.increment.shear_velocity * dt;
         }
         const Response<double> r = law_.update(s, g.increment, fr.step);
-        save(s, stored, mirror);
+        if (!fr.setup) save(s, stored, mirror);
         const PairLoad<double> load = pair_load(g, r);
         if (a < fr.nlocal) add(fr, a, load.force_i, load.torque_i);
         if (b < fr.nlocal) add(fr, b, -load.force_i, load.torque_j);

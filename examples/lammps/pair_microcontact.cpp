@@ -46,22 +46,37 @@ void PairMicrocontact::settings(int narg, char** arg) {
     const std::string key = arg[k];
     if (k + 1 >= narg) error->all(FLERR, "pair_style microcontact: keyword " + key + " needs a value");
     const std::string value = arg[k + 1];
-    if (key == "normal") normal = value;
-    else if (key == "tangential") tangential = value;
-    else if (key == "rolling") rolling = value;
-    else if (key == "damping") damping = value;
-    else if (key == "kn") p.kn = number(k + 1);
-    else if (key == "ks") p.ks = number(k + 1);
-    else if (key == "mu") p.mu = number(k + 1);
-    else if (key == "rtb") p.shear_strength = number(k + 1);
-    else if (key == "width") p.width = number(k + 1);
-    else if (key == "residual") p.residual = number(k + 1);
-    else if (key == "zeta_n") p.damping_normal = number(k + 1);
-    else if (key == "zeta_s") p.damping_shear = number(k + 1);
-    else if (key == "cutoff") cutoff_ = number(k + 1);
-    else if (key == "partners") partners_ = utils::inumeric(FLERR, arg[k + 1], false, lmp);
+    if (key == "normal")
+      normal = value;
+    else if (key == "tangential")
+      tangential = value;
+    else if (key == "rolling")
+      rolling = value;
+    else if (key == "damping")
+      damping = value;
+    else if (key == "kn")
+      p.kn = number(k + 1);
+    else if (key == "ks")
+      p.ks = number(k + 1);
+    else if (key == "mu")
+      p.mu = number(k + 1);
+    else if (key == "rtb")
+      p.shear_strength = number(k + 1);
+    else if (key == "width")
+      p.width = number(k + 1);
+    else if (key == "residual")
+      p.residual = number(k + 1);
+    else if (key == "zeta_n")
+      p.damping_normal = number(k + 1);
+    else if (key == "zeta_s")
+      p.damping_shear = number(k + 1);
+    else if (key == "cutoff")
+      cutoff_ = number(k + 1);
+    else if (key == "partners")
+      partners_ = utils::inumeric(FLERR, arg[k + 1], false, lmp);
     else if (key == "slip") {
-      if (value != "objective" && value != "lammps") error->all(FLERR, "pair_style microcontact: slip objective|lammps");
+      if (value != "objective" && value != "lammps")
+        error->all(FLERR, "pair_style microcontact: slip objective|lammps");
       lammps_slip_ = value == "lammps";
     } else if (key == "strength") {
       eq12_ = value == "eq12";
@@ -71,9 +86,12 @@ void PairMicrocontact::settings(int narg, char** arg) {
       }
       const std::string v = arg[k + 1];
       strength_variable_.clear();
-      if (v.rfind("v_", 0) == 0) strength_variable_ = v.substr(2);
-      else if (eq12_) error->all(FLERR, "pair_style microcontact: strength eq12 needs a variable v_name");
-      else strength_ = number(k + 1);
+      if (v.rfind("v_", 0) == 0)
+        strength_variable_ = v.substr(2);
+      else if (eq12_)
+        error->all(FLERR, "pair_style microcontact: strength eq12 needs a variable v_name");
+      else
+        strength_ = number(k + 1);
     } else {
       error->all(FLERR, "pair_style microcontact: unknown keyword " + key);
     }
@@ -166,6 +184,7 @@ void PairMicrocontact::compute(int eflag, int vflag) {
   frame.step = {update->dt, bond_strength()};
   frame.lammps_slip = lammps_slip_;
   frame.install_bonds = install_bonds_;
+  frame.setup = update->setupflag != 0;
 
   struct Virial final : microcontact::lammps::Tally {
     PairMicrocontact* owner;

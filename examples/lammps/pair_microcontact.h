@@ -28,8 +28,8 @@ class PairMicrocontact : public Pair {
   std::unique_ptr<microcontact::lammps::Loop> loop_;
   FixMicrocontactHistory* history_ = nullptr;
   bool lammps_slip_ = false;
-  bool install_bonds_ = false;  ///< at the next force computation
-  double strength_ = 0.0;       ///< constant R_nb, N
+  bool install_bonds_ = false;     ///< at the next force computation
+  double strength_ = 0.0;          ///< constant R_nb, N
   std::string strength_variable_;  ///< or an equal-style variable: R_nb itself, or the strain of Eq. 12
   bool eq12_ = false;
   double cutoff_ = 0.0;  ///< largest centre distance of a contact, m (0: twice the largest radius)

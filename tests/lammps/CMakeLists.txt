@@ -1,0 +1,11 @@
+# pair_style microcontact in LAMMPS (docs/lammps.md), CTest label "lammps". The packing comes from bench/lammps.
+if(NOT TARGET lammps_packing)
+  message(WARNING "tests/lammps needs bench/lammps (MICROCONTACT_BUILD_BENCH=ON): its tests are left out")
+  return()
+endif()
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+
+add_test(NAME lammps_granular_agreement
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/granular_agreement.sh $<TARGET_FILE:lmp_microcontact>
+                 $<TARGET_FILE:lammps_packing> ${CMAKE_CURRENT_BINARY_DIR}/granular_agreement)
+set_tests_properties(lammps_granular_agreement PROPERTIES LABELS lammps)
