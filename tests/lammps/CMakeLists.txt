@@ -9,3 +9,8 @@ add_test(NAME lammps_granular_agreement
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/granular_agreement.sh $<TARGET_FILE:lmp_microcontact>
                  $<TARGET_FILE:lammps_packing> ${CMAKE_CURRENT_BINARY_DIR}/granular_agreement)
 set_tests_properties(lammps_granular_agreement PROPERTIES LABELS lammps)
+
+add_test(NAME lammps_mpi_equivalence
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mpi_equivalence.sh $<TARGET_FILE:lmp_microcontact>
+                 $<TARGET_FILE:lammps_packing> ${CMAKE_CURRENT_BINARY_DIR}/mpi_equivalence)
+set_tests_properties(lammps_mpi_equivalence PROPERTIES LABELS lammps PROCESSORS 2)

@@ -18,8 +18,7 @@ for steps in 0 1000; do
   python3 "$here/compare_dumps.py" granular.dump microcontact.dump 1e-9
 done
 echo "== 1000 steps: microcontact slip objective against the library's ForceLoop"
-sed 's/slip lammps/slip objective/' "$here/rolling_friction.lmp" >objective.lmp
-run objective.lmp 1000 objective.dump
+run "$here/objective.lmp" 1000 objective.dump
 "$packing" compare packing.data 1000 objective.dump | awk '
   { for (k = 1; k < NF; k += 2) v[$k] = $(k + 1); print }
   v["kinematics"] == "library" { checked = 1; ok = v["force_max_rel"] <= 1e-9 && v["torque_max_rel"] <= 1e-9 }
