@@ -10,6 +10,7 @@ if(NOT fetched EQUAL 0)
   message(FATAL_ERROR "examples/lammps: no fmt headers for LAMMPS (examples/lammps/fetch-fmt.sh)")
 endif()
 
-add_executable(lmp_microcontact lmp_microcontact.cpp pair_microcontact.cpp fix_microcontact_history.cpp)
+add_executable(lmp_microcontact lmp_microcontact.cpp pair_microcontact.cpp fix_microcontact_history.cpp
+                                compute_microcontact.cpp)
 target_include_directories(lmp_microcontact SYSTEM PRIVATE ${lammps_fmt})
 target_link_libraries(lmp_microcontact PRIVATE microcontact::microcontact microcontact_strict LAMMPS::lammps)

@@ -2,6 +2,7 @@
 /// update and loads for every pair of LAMMPS's neighbour list (docs/lammps.md).
 #pragma once
 
+#include <array>
 #include <cstring>
 #include <memory>
 #include <string>
@@ -11,6 +12,19 @@
 #include "neigh_list.h"
 
 namespace microcontact::lammps {
+
+/// What the contacts of one process have done since the pair style was defined, each contact counted on the
+/// process that owns its atom of lower ID: the ledger's dissipation, J, and the bonds broken, by mode.
+struct Account {
+  EnergyLedger<double> ledger;
+  std::array<double, failure_mode_count> broken{};
+};
+
+/// The contacts as they are now, counted likewise: stored energy, J, and intact bonds.
+struct Census {
+  double stored = 0.0;
+  double bonds = 0.0;
+};
 
 /// What one force computation sees of LAMMPS.
 struct Frame {
@@ -25,6 +39,7 @@ struct Frame {
   double* const* torque = nullptr;
   LAMMPS_NS::NeighList* list = nullptr;
   LAMMPS_NS::FixMicrocontactHistory* history = nullptr;
+  Account* account = nullptr;
   StepContext<double> step{};
   bool lammps_slip = false;    ///< LAMMPS's slip velocity (arms r): the comparison with pair granular
   bool install_bonds = false;  ///< install the bond on every contact that touches now
@@ -42,6 +57,7 @@ class Loop {
   virtual int state_words() const noexcept = 0;
   virtual std::string name() const = 0;
   virtual void compute(const Frame& frame, Tally* tally) const = 0;
+  virtual Census census(const Frame& frame) const = 0;
 };
 
 template <class Law>
@@ -86,7 +102,10 @@ class LawLoop final : public Loop {
           g.increment.shear_velocity += 0.5 * g.increment.overlap * (da.spin + db.spin);
           g.increment.d_shear = g.increment.shear_velocity * dt;
         }
-        const Response<double> r = law_.update(s, g.increment, fr.step);
+        EnergyLedger<double> unbooked;  // a contact is booked once: where its atom a is owned, not in setup
+        const bool booked = a < fr.nlocal && !fr.setup;
+        const Response<double> r = law_.update(s, g.increment, fr.step, booked ? fr.account->ledger : unbooked);
+        if (booked && r.broke != Failure::none) fr.account->broken[std::size_t(r.broke)] += 1.0;
         if (!fr.setup) save(s, stored, mirror);
         const PairLoad<double> load = pair_load(g, r);
         if (a < fr.nlocal) add(fr, a, load.force_i, load.torque_i);
@@ -94,6 +113,23 @@ class LawLoop final : public Loop {
         if (tally) tally->pair(a, b, load.force_i, da.position - db.position);
       }
     }
+  }
+
+  Census census(const Frame& fr) const override {
+    Census c;
+    std::size_t pair = 0;
+    for (int ii = 0; ii < fr.list->inum; ++ii) {
+      const int i = fr.list->ilist[ii];
+      for (int jj = 0; jj < fr.list->numneigh[i]; ++jj, ++pair) {
+        const int j = fr.list->firstneigh[i][jj] & NEIGHMASK;
+        if ((fr.tag[i] < fr.tag[j] ? i : j) >= fr.nlocal) continue;
+        State s;
+        std::memcpy(static_cast<void*>(&s), fr.history->state(pair), sizeof s);
+        c.stored += law_.stored_energy(s);
+        c.bonds += Law::bonded(s) ? 1.0 : 0.0;
+      }
+    }
+    return c;
   }
 
  private:

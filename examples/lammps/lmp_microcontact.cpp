@@ -2,6 +2,7 @@
 //   mpirun -np 2 lmp_microcontact -in in.file [-var name value] [-log file] [-screen file]   (docs/lammps.md)
 #include <mpi.h>
 
+#include "compute_microcontact.h"
 #include "fix_microcontact_history.h"
 #include "force.h"
 #include "input.h"
@@ -10,6 +11,9 @@
 #include "pair_microcontact.h"
 
 namespace {
+LAMMPS_NS::Compute* energy_creator(LAMMPS_NS::LAMMPS* lmp, int narg, char** arg) {
+  return new LAMMPS_NS::ComputeMicrocontact(lmp, narg, arg);
+}
 LAMMPS_NS::Fix* history_creator(LAMMPS_NS::LAMMPS* lmp, int narg, char** arg) {
   return new LAMMPS_NS::FixMicrocontactHistory(lmp, narg, arg);
 }
@@ -21,6 +25,7 @@ int main(int argc, char** argv) {
   // The maps LAMMPS's plugin loader fills: our styles become known by name, as if compiled in.
   (*lmp->force->pair_map)["microcontact"] = &LAMMPS_NS::PairMicrocontact::creator;
   (*lmp->modify->fix_map)["microcontact/history"] = &history_creator;
+  (*lmp->modify->compute_map)["microcontact"] = &energy_creator;
   lmp->input->file();
   delete lmp;
   MPI_Finalize();

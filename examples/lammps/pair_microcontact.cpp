@@ -166,9 +166,7 @@ double PairMicrocontact::bond_strength() {
   return std::max(0.0, value);
 }
 
-void PairMicrocontact::compute(int eflag, int vflag) {
-  ev_init(eflag, vflag);
-  if (neighbor->ago == 0) history_->bind(list);
+microcontact::lammps::Frame PairMicrocontact::frame() {
   microcontact::lammps::Frame frame;
   frame.nlocal = atom->nlocal;
   frame.tag = atom->tag;
@@ -181,8 +179,16 @@ void PairMicrocontact::compute(int eflag, int vflag) {
   frame.torque = atom->torque;
   frame.list = list;
   frame.history = history_;
-  frame.step = {update->dt, bond_strength()};
+  frame.account = &account_;
   frame.lammps_slip = lammps_slip_;
+  return frame;
+}
+
+void PairMicrocontact::compute(int eflag, int vflag) {
+  ev_init(eflag, vflag);
+  if (neighbor->ago == 0) history_->bind(list);
+  microcontact::lammps::Frame frame = this->frame();
+  frame.step = {update->dt, bond_strength()};
   frame.install_bonds = install_bonds_;
   frame.setup = update->setupflag != 0;
 
@@ -197,6 +203,28 @@ void PairMicrocontact::compute(int eflag, int vflag) {
   virial.nlocal = atom->nlocal;
   loop_->compute(frame, evflag ? &virial : nullptr);
   install_bonds_ = false;
+}
+
+// stored, slip, rolling, damping, bond (tension, shear, rolling), exchange, broken (tension, shear, rolling), bonds
+void PairMicrocontact::account(double* out) {
+  if (!list || !history_) error->all(FLERR, "compute microcontact: the pair style has not run yet");
+  const microcontact::lammps::Census census = loop_->census(frame());
+  const microcontact::EnergyLedger<double>& l = account_.ledger;
+  using microcontact::Failure;
+  const auto mode = [](Failure f) { return std::size_t(f); };
+  const double mine[account_size] = {census.stored,
+                                     l.slip,
+                                     l.rolling,
+                                     l.damping,
+                                     l.bond[mode(Failure::tension)],
+                                     l.bond[mode(Failure::shear)],
+                                     l.bond[mode(Failure::rolling)],
+                                     l.exchange,
+                                     account_.broken[mode(Failure::tension)],
+                                     account_.broken[mode(Failure::shear)],
+                                     account_.broken[mode(Failure::rolling)],
+                                     census.bonds};
+  MPI_Allreduce(mine, out, account_size, MPI_DOUBLE, MPI_SUM, world);
 }
 
 }  // namespace LAMMPS_NS

@@ -22,11 +22,17 @@ class PairMicrocontact : public Pair {
   void modify_params(int narg, char** arg) override;
   void compute(int eflag, int vflag) override;
 
+  /// The energies and bond counts of all processes, as compute microcontact gives them (docs/lammps.md).
+  static constexpr int account_size = 12;
+  void account(double* out);
+
  private:
   double bond_strength();  ///< R_nb of this step, N
+  microcontact::lammps::Frame frame();
 
   std::unique_ptr<microcontact::lammps::Loop> loop_;
   FixMicrocontactHistory* history_ = nullptr;
+  microcontact::lammps::Account account_;
   bool lammps_slip_ = false;
   bool install_bonds_ = false;     ///< at the next force computation
   double strength_ = 0.0;          ///< constant R_nb, N

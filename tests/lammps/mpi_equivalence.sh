@@ -2,7 +2,8 @@
 # mpi_equivalence.sh LMP PACKING WORK: pair_style microcontact on 2 MPI processes gives the forces and torques of
 # 1 process within 1e-9 (relative to the mean), on the side-by-side packing of bench/lammps drifting at 5 m/s in x
 # for 1000 steps (5 mm: the neighbour lists are rebuilt and atoms move between the processes and through the
-# periodic boundary, their contact histories with them), for an unbonded and the paper's bonded law.
+# periodic boundary, their contact histories with them), for an unbonded and the paper's bonded law; so do the
+# energies and bond counts of compute microcontact (a contact counted twice would show).
 set -euo pipefail
 lmp=$1 packing=$2 work=$3
 here=$(cd "$(dirname "$0")" && pwd)
@@ -18,4 +19,5 @@ for law in objective bonded; do
   echo "== $law: 2 processes against 1 ($builds neighbour-list builds)"
   ((builds > 0)) || { echo "no neighbour-list build: nothing migrated" >&2; exit 1; }
   python3 "$here/compare_dumps.py" $law.1.dump $law.2.dump 1e-9
+  python3 "$here/compare_energy.py" $law.1.log $law.2.log 1e-9
 done
