@@ -3,11 +3,16 @@
 find_package(LAMMPS REQUIRED)
 find_package(MPI REQUIRED COMPONENTS CXX)
 
-# liblammps-dev's headers include <fmt/format.h>, which only LAMMPS's own source ships.
-set(lammps_fmt ${CMAKE_CURRENT_BINARY_DIR}/lammps-fmt)
-execute_process(COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fetch-fmt.sh ${lammps_fmt} RESULT_VARIABLE fetched)
-if(NOT fetched EQUAL 0)
-  message(FATAL_ERROR "examples/lammps: no fmt headers for LAMMPS (examples/lammps/fetch-fmt.sh)")
+# liblammps-dev's headers include <fmt/format.h>, which only LAMMPS's own source ships: with Debian's LAMMPS,
+# fetch-fmt.sh takes it from the matching source package; with a LAMMPS of your own, name its src/ folder.
+set(LAMMPS_FMT_DIR "" CACHE PATH "folder holding LAMMPS's bundled fmt/format.h (empty: fetch Debian's)")
+set(lammps_fmt ${LAMMPS_FMT_DIR})
+if(NOT lammps_fmt)
+  set(lammps_fmt ${CMAKE_CURRENT_BINARY_DIR}/lammps-fmt)
+  execute_process(COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fetch-fmt.sh ${lammps_fmt} RESULT_VARIABLE fetched)
+  if(NOT fetched EQUAL 0)
+    message(FATAL_ERROR "examples/lammps: no fmt headers for LAMMPS (examples/lammps/fetch-fmt.sh)")
+  endif()
 endif()
 
 add_executable(lmp_microcontact lmp_microcontact.cpp pair_microcontact.cpp fix_microcontact_history.cpp
