@@ -1,9 +1,12 @@
 #include "fix_microcontact_history.h"
 
+#include <mpi.h>
+
 #include <algorithm>
 #include <string>
 
 #include "atom.h"
+#include "comm.h"
 #include "error.h"
 #include "neigh_list.h"
 
@@ -14,6 +17,7 @@ FixMicrocontactHistory::FixMicrocontactHistory(LAMMPS* lmp, int narg, char** arg
   words_ = std::stoi(arg[3]);
   partners_ = std::stoi(arg[4]);
   if (words_ < 1 || partners_ < 1) error->all(FLERR, "Illegal fix microcontact/history command");
+  restart_global = 1;
   restart_peratom = 1;
   create_attribute = 1;
   stores_ids = 1;
@@ -121,6 +125,24 @@ void FixMicrocontactHistory::unpack_restart(int nlocal, int nth) {
   const double* record = atom->extra[nlocal];
   for (int k = 0; k < nth; ++k) record += int(record[0]);
   unpack(nlocal, record + 1);
+}
+
+// The account of all processes goes into the file; read back, process 0 carries it.
+void FixMicrocontactHistory::write_restart(FILE* fp) {
+  using microcontact::lammps::Account;
+  const auto mine = account.values();
+  double all[Account::size];
+  MPI_Allreduce(mine.data(), all, int(Account::size), MPI_DOUBLE, MPI_SUM, world);
+  if (comm->me == 0) {
+    const int bytes = int(sizeof all);
+    std::fwrite(&bytes, sizeof bytes, 1, fp);
+    std::fwrite(all, sizeof all, 1, fp);
+  }
+}
+
+void FixMicrocontactHistory::restart(char* buf) {
+  account = comm->me == 0 ? microcontact::lammps::Account::from(reinterpret_cast<const double*>(buf))
+                          : microcontact::lammps::Account{};
 }
 
 int FixMicrocontactHistory::size_restart(int i) { return 2 + count_[std::size_t(i)] * (1 + words_); }

@@ -1,12 +1,15 @@
 /// @brief fix microcontact/history: each atom carries the contact states of its neighbour pairs, keyed by the
 /// partner's atom ID, so that a state moves with the atom between processes and goes into restart files
 /// (docs/lammps.md). pair_style microcontact creates it; between neighbour-list builds it keeps, parallel to the
-/// list, where each pair's state sits in the arrays of its two atoms.
+/// list, where each pair's state sits in the arrays of its two atoms. It also keeps the pair's Account, summed
+/// over processes into restart files.
 #pragma once
 
 #include <cstddef>
+#include <cstdio>
 #include <vector>
 
+#include "account.h"
 #include "fix.h"
 #include "lmptype.h"
 
@@ -30,6 +33,10 @@ class FixMicrocontactHistory : public Fix {
   }
   std::size_t first_pair(int ii) const noexcept { return first_[std::size_t(ii)]; }
   int words() const noexcept { return words_; }
+  microcontact::lammps::Account account;  ///< this process's share
+
+  void write_restart(FILE* fp) override;
+  void restart(char* buf) override;
 
   void grow_arrays(int nmax) override;
   void copy_arrays(int i, int j, int delflag) override;

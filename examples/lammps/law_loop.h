@@ -2,23 +2,16 @@
 /// update and loads for every pair of LAMMPS's neighbour list (docs/lammps.md).
 #pragma once
 
-#include <array>
 #include <cstring>
 #include <memory>
 #include <string>
 
+#include "account.h"
 #include "fix_microcontact_history.h"
 #include "microcontact/microcontact.hpp"
 #include "neigh_list.h"
 
 namespace microcontact::lammps {
-
-/// What the contacts of one process have done since the pair style was defined, each contact counted on the
-/// process that owns its atom of lower ID: the ledger's dissipation, J, and the bonds broken, by mode.
-struct Account {
-  EnergyLedger<double> ledger;
-  std::array<double, failure_mode_count> broken{};
-};
 
 /// The contacts as they are now, counted likewise: stored energy, J, and intact bonds.
 struct Census {

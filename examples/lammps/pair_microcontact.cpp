@@ -25,6 +25,7 @@ const char* const history_id = "MICROCONTACT_HISTORY";
 
 PairMicrocontact::PairMicrocontact(LAMMPS* lmp) : Pair(lmp) {
   single_enable = 0;
+  restartinfo = 0;  // the input names the law again after read_restart; the histories are in the fix
   one_coeff = 1;
   no_virial_fdotr_compute = 1;  // newton pair off: the ghosts carry no force, so the virial is tallied per pair
   finitecutflag = 1;
@@ -179,7 +180,7 @@ microcontact::lammps::Frame PairMicrocontact::frame() {
   frame.torque = atom->torque;
   frame.list = list;
   frame.history = history_;
-  frame.account = &account_;
+  frame.account = &history_->account;
   frame.lammps_slip = lammps_slip_;
   return frame;
 }
@@ -209,7 +210,8 @@ void PairMicrocontact::compute(int eflag, int vflag) {
 void PairMicrocontact::account(double* out) {
   if (!list || !history_) error->all(FLERR, "compute microcontact: the pair style has not run yet");
   const microcontact::lammps::Census census = loop_->census(frame());
-  const microcontact::EnergyLedger<double>& l = account_.ledger;
+  const microcontact::lammps::Account& a = history_->account;
+  const microcontact::EnergyLedger<double>& l = a.ledger;
   using microcontact::Failure;
   const auto mode = [](Failure f) { return std::size_t(f); };
   const double mine[account_size] = {census.stored,
@@ -220,9 +222,9 @@ void PairMicrocontact::account(double* out) {
                                      l.bond[mode(Failure::shear)],
                                      l.bond[mode(Failure::rolling)],
                                      l.exchange,
-                                     account_.broken[mode(Failure::tension)],
-                                     account_.broken[mode(Failure::shear)],
-                                     account_.broken[mode(Failure::rolling)],
+                                     a.broken[mode(Failure::tension)],
+                                     a.broken[mode(Failure::shear)],
+                                     a.broken[mode(Failure::rolling)],
                                      census.bonds};
   MPI_Allreduce(mine, out, account_size, MPI_DOUBLE, MPI_SUM, world);
 }

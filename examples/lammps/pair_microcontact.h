@@ -32,7 +32,6 @@ class PairMicrocontact : public Pair {
 
   std::unique_ptr<microcontact::lammps::Loop> loop_;
   FixMicrocontactHistory* history_ = nullptr;
-  microcontact::lammps::Account account_;
   bool lammps_slip_ = false;
   bool install_bonds_ = false;     ///< at the next force computation
   double strength_ = 0.0;          ///< constant R_nb, N

@@ -14,3 +14,8 @@ add_test(NAME lammps_mpi_equivalence
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mpi_equivalence.sh $<TARGET_FILE:lmp_microcontact>
                  $<TARGET_FILE:lammps_packing> ${CMAKE_CURRENT_BINARY_DIR}/mpi_equivalence)
 set_tests_properties(lammps_mpi_equivalence PROPERTIES LABELS lammps PROCESSORS 2)
+
+add_test(NAME lammps_restart_equivalence
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/restart_equivalence.sh $<TARGET_FILE:lmp_microcontact>
+                 $<TARGET_FILE:lammps_packing> ${CMAKE_CURRENT_BINARY_DIR}/restart_equivalence)
+set_tests_properties(lammps_restart_equivalence PROPERTIES LABELS lammps PROCESSORS 2)

@@ -11,9 +11,11 @@ rm -rf "$work" && mkdir -p "$work" && cd "$work"
 "$packing" generate . >/dev/null
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
 for law in objective bonded; do
+  bond=no
+  [[ $law == bonded ]] && bond=yes
   for np in 1 2; do
     mpirun -np $np "$lmp" -in "$here/in.packing.lmp" -var dir . -var pair "$here/$law.lmp" -var steps 1000 \
-      -var drift 5 -var dump $law.$np.dump -log $law.$np.log -screen none
+      -var drift 5 -var bond $bond -var dump $law.$np.dump -log $law.$np.log -screen none
   done
   builds=$(sed -n 's/^Neighbor list builds = \([0-9]*\)/\1/p' $law.2.log)
   echo "== $law: 2 processes against 1 ($builds neighbour-list builds)"
