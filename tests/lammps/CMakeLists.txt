@@ -19,3 +19,10 @@ add_test(NAME lammps_restart_equivalence
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/restart_equivalence.sh $<TARGET_FILE:lmp_microcontact>
                  $<TARGET_FILE:lammps_packing> ${CMAKE_CURRENT_BINARY_DIR}/restart_equivalence)
 set_tests_properties(lammps_restart_equivalence PROPERTIES LABELS lammps PROCESSORS 2)
+
+add_executable(lammps_bonded_pair bonded_pair.cpp)
+target_link_libraries(lammps_bonded_pair PRIVATE microcontact::microcontact microcontact_strict)
+add_test(NAME lammps_bonded_pair
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bonded_pair.sh $<TARGET_FILE:lmp_microcontact>
+                 $<TARGET_FILE:lammps_bonded_pair> ${CMAKE_CURRENT_BINARY_DIR}/bonded_pair)
+set_tests_properties(lammps_bonded_pair PROPERTIES LABELS lammps)
