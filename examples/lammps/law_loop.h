@@ -41,9 +41,11 @@ struct Frame {
 
 /// Called for each pair that carries a load: atoms a, b (a has the lower ID), the force on a, a - b.
 struct Tally {
+  virtual ~Tally() = default;
   virtual void pair(int a, int b, const Vector2<double>& force_a, const Vector2<double>& a_minus_b) = 0;
 };
 
+/// The force loop of one composition, chosen at run time by make_loop.
 class Loop {
  public:
   virtual ~Loop() = default;

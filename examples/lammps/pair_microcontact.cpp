@@ -156,6 +156,9 @@ void PairMicrocontact::init_style() {
   MPI_Allreduce(&largest, &contact_reach_, 1, MPI_DOUBLE, MPI_MAX, world);
   contact_reach_ = std::max(2.0 * contact_reach_, cutoff_);
   if (contact_reach_ <= 0.0) error->all(FLERR, "pair_style microcontact: no disk and no cutoff");
+  if (comm->me == 0)
+    utils::logmesg(lmp,
+                   "pair_style microcontact: " + loop_->name() + ", cutoff " + std::to_string(contact_reach_) + " m\n");
 }
 
 double PairMicrocontact::init_one(int, int) { return contact_reach_; }
