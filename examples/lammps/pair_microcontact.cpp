@@ -133,8 +133,8 @@ void PairMicrocontact::init_style() {
   if (force->newton_pair) error->all(FLERR, "pair_style microcontact requires newton pair off");
   if (!comm->ghost_velocity) error->all(FLERR, "pair_style microcontact requires comm_modify vel yes");
   if (!strength_variable_.empty()) {
-    const int v = input->variable->find(strength_variable_.c_str());
-    if (v < 0 || !input->variable->equalstyle(v))
+    strength_index_ = input->variable->find(strength_variable_.c_str());
+    if (strength_index_ < 0 || !input->variable->equalstyle(strength_index_))
       error->all(FLERR, "pair_style microcontact: " + strength_variable_ + " is not an equal-style variable");
   }
   neighbor->request(this, instance_me);
@@ -165,7 +165,7 @@ double PairMicrocontact::init_one(int, int) { return contact_reach_; }
 
 double PairMicrocontact::bond_strength() {
   if (strength_variable_.empty()) return strength_;
-  const double value = input->variable->compute_equal(strength_variable_);
+  const double value = input->variable->compute_equal(strength_index_);
   if (eq12_) return microcontact::Eq12Strength<double>{}(value);
   return std::max(0.0, value);
 }

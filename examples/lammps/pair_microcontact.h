@@ -36,6 +36,7 @@ class PairMicrocontact : public Pair {
   bool install_bonds_ = false;     ///< at the next force computation
   double strength_ = 0.0;          ///< constant R_nb, N
   std::string strength_variable_;  ///< or an equal-style variable: R_nb itself, or the strain of Eq. 12
+  int strength_index_ = -1;        ///< of that variable, found at init
   bool eq12_ = false;
   double cutoff_ = 0.0;         ///< largest centre distance of a contact, m (0: twice the largest radius)
   double contact_reach_ = 0.0;  ///< the cutoff in use: cutoff_ or twice the largest radius at init, m

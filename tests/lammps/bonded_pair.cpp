@@ -1,8 +1,8 @@
-// bonded_pair MODE STEPS DUMP LOG: the library alone on one bonded pair of disks (r = 1 mm, overlap 1 um, bonded
+// bonded_pair MODE STEPS DUMP LOG [R_NB]: the library alone on one bonded pair of disks (r = 1 mm, overlap 1 um, bonded
 // at step 0) under the constant motion of in.bonded_pair.lmp (x += dt v, as fix nve/noforce), pulled apart
 // (MODE tension), sheared (shear) or rolled (rolling); writes the loads after STEPS steps as a LAMMPS dump
 // (id fx fy tqz) and the compute microcontact vector as a LAMMPS thermo block, for compare_dumps.py and
-// compare_energy.py.
+// compare_energy.py. R_nb is Eq. 12 at zero strain unless given (N).
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -12,8 +12,8 @@
 using namespace microcontact;
 
 int main(int argc, char** argv) {
-  if (argc != 5) {
-    std::fprintf(stderr, "usage: bonded_pair tension|shear|rolling STEPS DUMP LOG\n");
+  if (argc != 5 && argc != 6) {
+    std::fprintf(stderr, "usage: bonded_pair tension|shear|rolling STEPS DUMP LOG [R_NB]\n");
     return 2;
   }
   const std::string mode = argv[1];
@@ -39,7 +39,7 @@ int main(int argc, char** argv) {
   BondedContactd::install_bond(state);  // the pair touches at step 0
   EnergyLedger<double> ledger;
   double broken[failure_mode_count] = {};
-  const StepContext<double> step{dt, Eq12Strength<double>{}(0.0)};
+  const StepContext<double> step{dt, argc == 6 ? std::atof(argv[5]) : Eq12Strength<double>{}(0.0)};
   PairLoad<double> load;
   for (int k = 1; k <= steps; ++k) {
     i.position += dt * i.velocity;

@@ -2,7 +2,7 @@
 # bonded_pair.sh LMP REFERENCE WORK: one bonded pair in LAMMPS (in.bonded_pair.lmp) and in the library alone
 # (bonded_pair.cpp), pulled apart, sheared and rolled, before its bond breaks (1000 steps) and after (3000): the
 # loads and the compute microcontact vector (ledger, stored energy, broken bonds by mode, intact bonds) agree
-# within 1e-9, and each mode breaks the bond in its own mode.
+# within 1e-9, and each mode breaks the bond in its own mode; and with R_nb from an equal-style variable.
 set -euo pipefail
 lmp=$1 reference=$2 work=$3
 here=$(cd "$(dirname "$0")" && pwd)
@@ -21,3 +21,10 @@ for mode in tension shear rolling; do
   broken=$(awk -v k=${column[$mode]} 'END { print $k }' library.log)
   [[ $broken == 1 ]] || { echo "the bond did not break in $mode" >&2; exit 1; }
 done
+# R_nb from an equal-style variable: half of Eq. 12's, so the bond breaks in tension within 1000 steps.
+echo "== tension, 1000 steps, R_nb 5000 N from a variable"
+"$lmp" -in "$here/in.bonded_pair.lmp" -var mode tension -var steps 1000 -var strength 5000 -var dump lammps.dump \
+  -log lammps.log -screen none
+"$reference" tension 1000 library.dump library.log 5000
+python3 "$here/compare_energy.py" library.log lammps.log 1e-9
+[[ $(awk 'END { print $10 }' library.log) == 1 ]] || { echo "the weaker bond did not break" >&2; exit 1; }
