@@ -18,6 +18,7 @@ option(MICROCONTACT_BUILD_TESTS "Build the tests" ${PROJECT_IS_TOP_LEVEL})
 option(MICROCONTACT_BUILD_BENCH "Build the benchmarks" ${PROJECT_IS_TOP_LEVEL})
 option(MICROCONTACT_BUILD_EXAMPLES "Build the examples" ${PROJECT_IS_TOP_LEVEL})
 option(MICROCONTACT_INSTALL "Generate the install target" ${PROJECT_IS_TOP_LEVEL})
+option(MICROCONTACT_BUILD_LAMMPS "Build the LAMMPS host (examples/lammps, tests/lammps; needs Debian's liblammps-dev)" OFF)
 option(MICROCONTACT_SANITIZE "Build our own targets with AddressSanitizer and UBSan" OFF)
 
 # Warnings (and sanitizers) for our own targets only, never on the public target.
@@ -43,6 +44,13 @@ if(MICROCONTACT_BUILD_TESTS)
 endif()
 if(MICROCONTACT_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+# The LAMMPS host (docs/lammps.md); its tests take their packing from bench/lammps.
+if(MICROCONTACT_BUILD_LAMMPS)
+  add_subdirectory(examples/lammps)
+  if(MICROCONTACT_BUILD_TESTS)
+    add_subdirectory(tests/lammps)
+  endif()
 endif()
 
 if(MICROCONTACT_INSTALL)
