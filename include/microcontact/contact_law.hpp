@@ -7,6 +7,7 @@
 #include <string>
 #include <type_traits>
 
+#include "microcontact/check.hpp"
 #include "microcontact/coupling.hpp"
 #include "microcontact/damping.hpp"
 #include "microcontact/elastic_plastic.hpp"
@@ -91,22 +92,19 @@ class ContactLaw {
   }
 
   /// Advances one contact by one step. noexcept, allocation-free, no globals. Preconditions
-  /// (not re-checked): finite increments, step.bond_strength finite and >= 0.
+  /// (not re-checked): finite increments, step.bond_strength finite and >= 0, and for dashpots a
+  /// finite step and velocities and effective_mass finite and >= 0. With MICROCONTACT_CHECK defined
+  /// (check.hpp) they are checked, and so are the forces returned: a failure aborts with its name.
   template <class Ledger = NullLedger>
   Response<T> update(State& s, const Increment<T>& in, const StepContext<T>& step, Ledger& ledger) const noexcept {
-    Coupling<T> c;
-    c.bond_strength = step.bond_strength;
-    c.bonded = bonded(s);
-    c.tension = NormalPart::bonded && c.bonded;
-    Response<T> r;
-    if constexpr (has_bond) {
-      if (c.bonded) {
-        r = step_springs<true>(s, in, c, ledger);
-        return damp(r, s, in, step, c, ledger);
-      }
+    if constexpr (checked) check_increment(s, in, step);
+    const Response<T> r = step_contact(s, in, step, ledger);
+    if constexpr (checked) {
+      detail::check<T, ContactLaw>("fn", r.fn, &s);
+      detail::check<T, ContactLaw>("fs", r.fs, &s);
+      detail::check<T, ContactLaw>("m", r.m, &s);
     }
-    r = step_springs<false>(s, in, c, ledger);
-    return damp(r, s, in, step, c, ledger);
+    return r;
   }
 
   Response<T> update(State& s, const Increment<T>& in, const StepContext<T>& step) const noexcept {
@@ -151,6 +149,39 @@ class ContactLaw {
   const DampingPart& damping() const noexcept { return damping_; }
 
  private:
+  template <class Ledger>
+  Response<T> step_contact(State& s, const Increment<T>& in, const StepContext<T>& step,
+                           Ledger& ledger) const noexcept {
+    Coupling<T> c;
+    c.bond_strength = step.bond_strength;
+    c.bonded = bonded(s);
+    c.tension = NormalPart::bonded && c.bonded;
+    Response<T> r;
+    if constexpr (has_bond) {
+      if (c.bonded) {
+        r = step_springs<true>(s, in, c, ledger);
+        return damp(r, s, in, step, c, ledger);
+      }
+    }
+    r = step_springs<false>(s, in, c, ledger);
+    return damp(r, s, in, step, c, ledger);
+  }
+
+  /// MICROCONTACT_CHECK: the preconditions of update() (a NaN increment would make the forces NaN for
+  /// ever, and a NaN force never meets a break criterion).
+  static void check_increment(const State& s, const Increment<T>& in, const StepContext<T>& step) noexcept {
+    detail::check<T, ContactLaw>("overlap", in.overlap, &s);
+    detail::check<T, ContactLaw>("d_shear", in.d_shear, &s);
+    detail::check<T, ContactLaw>("d_rotation", in.d_rotation, &s);
+    detail::check<T, ContactLaw>("bond_strength", step.bond_strength, &s, true);
+    if constexpr (DampingPart::present) {
+      detail::check<T, ContactLaw>("dt", step.dt, &s, true);
+      detail::check<T, ContactLaw>("normal_velocity", in.normal_velocity, &s);
+      detail::check<T, ContactLaw>("shear_velocity", in.shear_velocity, &s);
+      detail::check<T, ContactLaw>("effective_mass", in.effective_mass, &s, true);
+    }
+  }
+
   /// One spring of a slot: its trial, then, unless its own bond holds it, its limit (the divider,
   /// slider or roller). `dissipated` is the return map's work; `damage` the trial's (Eq. 9 only).
   template <bool Intact, class Part>

@@ -41,6 +41,10 @@ class ViscousDamping {
         no_tension_(p.damping_no_tension) {
     detail::require_non_negative("damping_normal", p.damping_normal);
     detail::require_non_negative("damping_shear", p.damping_shear);
+    if (!std::isfinite(two_zeta_normal_ + two_zeta_shear_))
+      throw invalid_parameter(std::isfinite(two_zeta_normal_) ? "damping_shear" : "damping_normal",
+                              double(std::isfinite(two_zeta_normal_) ? p.damping_shear : p.damping_normal),
+                              "such that 2 zeta is finite");
   }
 
   /// Adds the dashpot forces to `r` (spring forces in); returns their dissipation this step, J.

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -38,6 +39,18 @@ void require_positive(const char* name, T v) {
 template <class T>
 void require_non_negative(const char* name, T v) {
   if (!(std::isfinite(v) && v >= T(0))) throw invalid_parameter(name, double(v), "finite and >= 0");
+}
+
+/// A quantity derived from the parameter `name` (whose value is `given`) when the law is built: a
+/// stiffness such as K_r = K_n B^2 / 12 (Eq. 4), an inverse, a product. It must be finite and a normal
+/// number of T (not 0, subnormal or inf), or later products turn into 0, inf and NaN energies.
+template <class T>
+void require_derived(const char* name, T given, T derived, const char* what) {
+  if (std::isfinite(derived) && derived >= std::numeric_limits<T>::min()) return;
+  std::ostringstream s;
+  s.precision(6);
+  s << "such that " << what << " is finite and > 0 in this scalar (it is " << derived << ")";
+  throw invalid_parameter(name, double(given), s.str());
 }
 
 template <class T>

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "microcontact/bond_strength.hpp"
+#include "microcontact/check.hpp"
 #include "microcontact/contact_law.hpp"
 #include "microcontact/coupling.hpp"
 #include "microcontact/damping.hpp"

@@ -24,6 +24,7 @@ class LinearNormal {
 
   explicit LinearNormal(const Parameters<T>& p) : kn_(p.kn), inverse_kn_(T(1) / p.kn) {
     detail::require_positive("kn", p.kn);
+    detail::require_derived("kn", p.kn, inverse_kn_, "1 / K_n");
   }
 
   /// Eq. 1, a total formulation: F_n = K_n u_n (negative in tension).

@@ -56,6 +56,7 @@ class CoulombTangential {
 
   explicit CoulombTangential(const Parameters<T>& p) : ks_(p.ks), inverse_ks_(T(1) / p.ks), mu_(p.mu) {
     detail::require_positive("ks", p.ks);
+    detail::require_derived("ks", p.ks, inverse_ks_, "1 / K_s");
     detail::require_non_negative("mu", p.mu);
   }
 

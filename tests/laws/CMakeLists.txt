@@ -26,6 +26,13 @@ target_link_libraries(microcontact_law_fast_math_tests
   PRIVATE microcontact::microcontact microcontact_strict Catch2::Catch2WithMain)
 catch_discover_tests(microcontact_law_fast_math_tests PROPERTIES FAIL_REGULAR_EXPRESSION "No tests ran")
 
+# The check mode (docs/using.md): MICROCONTACT_CHECK changes update(), so its own executable too.
+add_executable(microcontact_law_check_tests test_check.cpp)
+target_compile_definitions(microcontact_law_check_tests PRIVATE MICROCONTACT_CHECK)
+target_link_libraries(microcontact_law_check_tests
+  PRIVATE microcontact::microcontact microcontact_strict Catch2::Catch2WithMain)
+catch_discover_tests(microcontact_law_check_tests PROPERTIES FAIL_REGULAR_EXPRESSION "No tests ran")
+
 # The contract's compile-time messages (docs/laws/parts.md): each build of contract_violation.cpp leaves one
 # member out of a part and must stop with the message that names it; without any left out it compiles.
 foreach(case "LIMIT;missing 'T limit\\(const Coupling<T>&\\) const'"

@@ -130,3 +130,28 @@ TEST_CASE("Validation: critical_time_step stiffnesses and bodies", "[validation]
   expect_invalid([&] { critical_time_step(wall, wall, 1.0, 1.0, 1.0); }, "body mass or inertia", 0.0,
                  "at least one body");
 }
+
+TEST_CASE("Validation: a derived stiffness or product that over- or underflows names the parameter given",
+          "[validation][eq4]") {
+  // B^2 underflows to 0 (and 12 / B^2 to inf), or overflows: K_r = K_n B^2 / 12 would be 0 or inf.
+  for (double b : {1e-200, 1e200}) {
+    expect_invalid_law<RollingFrictionContactd>(&Parameters<double>::width, b, "width", "B^2 / 12 is finite and > 0");
+    expect_invalid_law<BondedNonlinearContactd>(&Parameters<double>::width, b, "width", "B^2 / 12 is finite and > 0");
+  }
+  // K_n B^2 / 12 = 1.2e-315 is subnormal and 12 / (K_n B^2) is inf at B = 4e-4.
+  expect_invalid_law<BondedContactd>(&Parameters<double>::kn, 1e-308, "kn", "K_r = K_n B^2 / 12 is finite and > 0");
+  // 1 / K = inf for a subnormal stiffness.
+  expect_invalid_law<FrictionalContactd>(&Parameters<double>::kn, 1e-309, "kn", "1 / K_n is finite and > 0");
+  expect_invalid_law<FrictionalContactd>(&Parameters<double>::ks, 1e-309, "ks", "1 / K_s is finite and > 0");
+  expect_invalid_law<DampedLaw>(&Parameters<double>::damping_normal, 1e308, "damping_normal", "2 zeta is finite");
+  expect_invalid_law<DampedLaw>(&Parameters<double>::damping_shear, 1e308, "damping_shear", "2 zeta is finite");
+  // In float the same checks run in float: B^2 = 1e-40 is subnormal there.
+  Parameters<float> pf;
+  pf.width = 1e-20f;
+  expect_invalid([&] { BondedContactf law(pf); }, "width", double(1e-20f), "B^2 / 12 is finite and > 0");
+  // The defaults and values well inside the range pass.
+  Parameters<double> p;
+  p.kn = 1e3;
+  p.width = 1e-6;
+  CHECK_NOTHROW(BondedNonlinearContactd(p));
+}

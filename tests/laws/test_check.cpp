@@ -1,0 +1,112 @@
+// Built with -DMICROCONTACT_CHECK into its own executable (one program must not compile the same inline
+// functions two ways). Each case runs one update in a child process and checks that it aborts with the
+// message naming the quantity, the law and the contact, or that a valid update passes.
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <limits>
+#include <string>
+
+#include "microcontact/microcontact.hpp"
+
+namespace {
+
+using namespace microcontact;
+using Catch::Matchers::Contains;
+
+struct Outcome {
+  bool aborted = false;
+  int status = -1;
+  std::string err;
+};
+
+/// Runs `body` in a child with stderr into a pipe: how it ended and what it wrote.
+template <class Body>
+Outcome in_child(Body body) {
+  int pipe_ends[2];
+  REQUIRE(pipe(pipe_ends) == 0);
+  const pid_t child = fork();
+  REQUIRE(child >= 0);
+  if (child == 0) {
+    std::signal(SIGABRT, SIG_DFL);  // not Catch's handler: the child just dies of it
+    dup2(pipe_ends[1], STDERR_FILENO);
+    close(pipe_ends[0]);
+    body();
+    _exit(0);
+  }
+  close(pipe_ends[1]);
+  Outcome o;
+  char buffer[512];
+  for (ssize_t n; (n = read(pipe_ends[0], buffer, sizeof buffer)) > 0;) o.err.append(buffer, std::size_t(n));
+  close(pipe_ends[0]);
+  int wait_status = 0;
+  waitpid(child, &wait_status, 0);
+  o.aborted = WIFSIGNALED(wait_status) && WTERMSIG(wait_status) == SIGABRT;
+  o.status = WIFEXITED(wait_status) ? WEXITSTATUS(wait_status) : -1;
+  return o;
+}
+
+std::string address(const void* p) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%p", p);
+  return text;
+}
+
+using DampedBonded = ContactLaw<double, BondedNormal, BondedTangential, SimplifiedRolling, ViscousDamping>;
+
+}  // namespace
+
+TEST_CASE("Check mode: MICROCONTACT_CHECK is on in this build", "[check]") { STATIC_REQUIRE(checked); }
+
+TEST_CASE("Check mode: a NaN increment aborts naming the quantity, the law and the contact's State", "[check]") {
+  const BondedContactd law;
+  BondedContactd::State s{};
+  law.install_bond(s);
+  Increment<double> in;
+  in.d_shear = std::nan("");
+  const Outcome o = in_child([&] { law.update(s, in, StepContext<double>{1e-7, 1e4}); });
+  CHECK(o.aborted);
+  CHECK(o.err == "microcontact: MICROCONTACT_CHECK: d_shear = nan in ContactLaw::update of the contact with State at " +
+                     address(&s) + " (" + BondedContactd::name() + ")\n");
+}
+
+TEST_CASE("Check mode: disks left at the default mass 0 give a dashpot effective_mass = 0/0, caught", "[check]") {
+  const DampedBonded law;
+  DampedBonded::State s{};
+  Disk<double> a, b;  // mass not set
+  a.radius = b.radius = 1e-3;
+  b.position.x() = 2e-3 - 1e-6;
+  const ContactGeometry<double> g = disk_disk(a, b, 1e-7);
+  CHECK(std::isnan(g.increment.effective_mass));
+  const Outcome o = in_child([&] { law.update(s, g.increment, StepContext<double>{1e-7, 1e4}); });
+  CHECK(o.aborted);
+  CHECK_THAT(o.err, Contains("effective_mass = nan"));
+}
+
+TEST_CASE("Check mode: a finite increment whose force overflows is caught in the response", "[check]") {
+  const FrictionalContactd law;  // F_n = K_n u_n = 6.2e8 x 1e300 = inf
+  FrictionalContactd::State s{};
+  Increment<double> in;
+  in.overlap = 1e300;
+  const Outcome o = in_child([&] { law.update(s, in, StepContext<double>{1e-7, 1e4}); });
+  CHECK(o.aborted);
+  CHECK_THAT(o.err, Contains("fn = inf"));
+}
+
+TEST_CASE("Check mode: a negative bond strength or time step is caught; a valid update passes", "[check]") {
+  const DampedBonded law;
+  DampedBonded::State s{};
+  Increment<double> in;
+  in.overlap = 1e-6;
+  in.effective_mass = 1e-3;
+  CHECK_THAT(in_child([&] { law.update(s, in, StepContext<double>{1e-7, -1.0}); }).err, Contains("bond_strength = -1"));
+  CHECK_THAT(in_child([&] { law.update(s, in, StepContext<double>{-1e-7, 1e4}); }).err, Contains("dt = -1e-07"));
+  const Outcome valid = in_child([&] { law.update(s, in, StepContext<double>{1e-7, 1e4}); });
+  CHECK_FALSE(valid.aborted);
+  CHECK(valid.status == 0);
+  CHECK(valid.err.empty());
+}
