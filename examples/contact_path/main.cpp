@@ -1,9 +1,14 @@
 // contact_path: drives one contact of An et al. (2018) through a prescribed relative-displacement
 // path read from CSV and prints its response as CSV (docs/contact_path.md).
+#include <array>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "microcontact/microcontact.hpp"
@@ -16,9 +21,10 @@ using namespace microcontact;
 using contact_path::Options;
 using contact_path::PathRow;
 
-/// The whole run for one composed law: the loop is compiled once per --rolling choice.
+/// The whole run for one composed law: the loop is compiled once per --rolling choice. The tool checks
+/// its own results: a non-finite force, energy or work ends the run with status 3 and nothing on stdout.
 template <class Law>
-int run(const Options& o, const std::vector<PathRow>& path) {
+int run(const Options& o, const std::vector<PathRow>& path, const std::string& source) {
   const Law law(o.parameters);
   const ConstantStrength<double> constant(o.bond_strength);
   const Eq12Strength<double> eq12;
@@ -26,7 +32,7 @@ int run(const Options& o, const std::vector<PathRow>& path) {
   if (!o.unbonded) Law::install_bond(state);
   EnergyLedger<double> ledger;
 
-  std::printf("un,us,theta,eps,fn,fs,m,rnb,bonded,failure,e_strain,e_slip,e_roll,e_bond,work\n");
+  std::string out = "un,us,theta,eps,fn,fs,m,rnb,bonded,failure,e_strain,e_slip,e_roll,e_bond,work\n";
   PathRow previous;  // the contact starts at zero displacement and zero force
   Response<double> force;
   double work = 0;
@@ -43,12 +49,28 @@ int run(const Options& o, const std::vector<PathRow>& path) {
                    (force.m + next.m) * in.d_rotation);
     force = next;
     previous = row;
-    std::printf("%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%d,%s,%.10g,%.10g,%.10g,%.10g,%.10g\n", row.un, row.us,
-                row.theta, row.eps, next.fn, next.fs, next.m, step.bond_strength, Law::bonded(state) ? 1 : 0,
-                to_string(Law::failure(state)), law.stored_energy(state), ledger.slip, ledger.rolling,
-                ledger.bond_total(), work);
+    const std::array<std::pair<const char*, double>, 8> results{{{"fn", next.fn},
+                                                                 {"fs", next.fs},
+                                                                 {"m", next.m},
+                                                                 {"e_strain", law.stored_energy(state)},
+                                                                 {"e_slip", ledger.slip},
+                                                                 {"e_roll", ledger.rolling},
+                                                                 {"e_bond", ledger.bond_total()},
+                                                                 {"work", work}}};
+    for (const auto& [name, value] : results)
+      if (!std::isfinite(value)) {
+        std::fprintf(stderr, "contact_path: %s: line %d: the result %s = %g is not finite; nothing printed\n",
+                     source.c_str(), row.line, name, value);
+        return 3;
+      }
+    char line[512];
+    std::snprintf(
+        line, sizeof line, "%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%d,%s,%.10g,%.10g,%.10g,%.10g,%.10g\n",
+        row.un, row.us, row.theta, row.eps, next.fn, next.fs, next.m, step.bond_strength, Law::bonded(state) ? 1 : 0,
+        to_string(Law::failure(state)), results[3].second, ledger.slip, ledger.rolling, ledger.bond_total(), work);
+    out += line;
   }
-  if (std::fflush(stdout) != 0 || std::ferror(stdout)) {
+  if (std::fwrite(out.data(), 1, out.size(), stdout) != out.size() || std::fflush(stdout) != 0 || std::ferror(stdout)) {
     std::fprintf(stderr, "contact_path: cannot write the output: %s\n", std::strerror(errno));
     return 1;
   }
@@ -58,16 +80,27 @@ int run(const Options& o, const std::vector<PathRow>& path) {
 template <template <class> class Rolling>
 using BondedLaw = ContactLaw<double, BondedNormal, BondedTangential, Rolling>;
 
-int dispatch(const Options& o, const std::vector<PathRow>& path) {
+int dispatch(const Options& o, const std::vector<PathRow>& path, const std::string& source) {
   return RollingParts::visit(o.rolling,
-                             [&](auto part) { return run<BondedLaw<decltype(part)::template part>>(o, path); });
+                             [&](auto part) { return run<BondedLaw<decltype(part)::template part>>(o, path, source); });
 }
 
-std::vector<PathRow> read_input(const std::string& path) {
-  if (path == "-") return contact_path::read_path(std::cin, "<stdin>");
+/// The input's name in messages: `<stdin>` for "-", else the path with its control bytes escaped.
+std::string source_name(const std::string& path) {
+  if (path == "-") return "<stdin>";
+  const std::string q = contact_path::quote(path);
+  return q.substr(1, q.size() - 2);
+}
+
+std::vector<PathRow> read_input(const std::string& path, const contact_path::Stiffness& k) {
+  const std::string source = source_name(path);
+  if (path == "-") return contact_path::read_path(std::cin, source, k);
+  std::error_code error;
+  if (std::filesystem::is_directory(path, error))
+    throw contact_path::input_error("cannot read '" + source + "': it is a directory");
   std::ifstream file(path);
-  if (!file) throw contact_path::input_error("cannot open '" + path + "': " + std::strerror(errno));
-  return contact_path::read_path(file, path);
+  if (!file) throw contact_path::input_error("cannot open '" + source + "': " + std::strerror(errno));
+  return contact_path::read_path(file, source, k);
 }
 
 }  // namespace
@@ -83,8 +116,8 @@ int main(int argc, char** argv) {
     }
     // Every parameter is checked by the library, whichever law runs: the Eq. 9 law reads them all.
     ConstantStrength<double>{options.bond_strength};
-    BondedNonlinearContact<double>{options.parameters};
-    path = read_input(options.path);  // the whole input, validated before any output
+    const BondedNonlinearContact<double> law{options.parameters};
+    path = read_input(options.path, {law.normal_stiffness(), law.shear_stiffness(), law.rolling_stiffness()});
   } catch (const invalid_parameter& e) {
     std::fprintf(stderr, "contact_path: %s: %s\n", contact_path::option_for_parameter(e.name()).c_str(), e.what());
     return 2;
@@ -92,5 +125,5 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "contact_path: %s\n", e.what());
     return 2;
   }
-  return dispatch(options, path);
+  return dispatch(options, path, source_name(options.path));
 }

@@ -54,7 +54,7 @@ inline Options parse_options(int argc, char** argv) {
     };
     const auto number = [&](double& field) {
       const std::string text = value();
-      if (!parse_number(text, field)) throw input_error(arg + ": '" + text + "' is not a number");
+      if (!parse_number(text, field)) throw input_error(arg + ": " + quote(text) + " is not a number");
     };
     if (arg == "--kn") {
       number(o.parameters.kn);
@@ -70,19 +70,19 @@ inline Options parse_options(int argc, char** argv) {
       const std::string text = value();
       o.eq12 = text == "eq12";
       if (!o.eq12 && !parse_number(text, o.bond_strength))
-        throw input_error(arg + ": '" + text + "' is neither a number nor 'eq12'");
+        throw input_error(arg + ": " + quote(text) + " is neither a number nor 'eq12'");
     } else if (arg == "--rolling") {
       o.rolling = value();
       if (!microcontact::RollingParts::contains(o.rolling))
-        throw input_error(arg + ": '" + o.rolling + "' is not one of " + microcontact::RollingParts::names());
+        throw input_error(arg + ": " + quote(o.rolling) + " is not one of " + microcontact::RollingParts::names());
     } else if (arg == "--unbonded") {
       o.unbonded = true;
     } else if (arg == "--help" || arg == "-h") {
       o.help = true;
     } else if (arg.size() > 1 && arg[0] == '-') {
-      throw input_error("unknown option '" + arg + "' (see --help)");
+      throw input_error("unknown option " + quote(arg) + " (see --help)");
     } else if (have_path) {
-      throw input_error("more than one input path: '" + o.path + "' and '" + arg + "'");
+      throw input_error("more than one input path: " + quote(o.path) + " and " + quote(arg));
     } else {
       o.path = arg;
       have_path = true;

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cerrno>
+#include <cstdio>
 #include <cstdlib>
 #include <string>
 
@@ -13,6 +14,23 @@ inline std::string trim(const std::string& text) {
   const auto first = text.find_first_not_of(blanks);
   if (first == std::string::npos) return {};
   return text.substr(first, text.find_last_not_of(blanks) - first + 1);
+}
+
+/// `text` in single quotes, fit for a one-line message: control bytes (NUL, CR, LF, tab, ESC...) and
+/// DEL are written as \xNN, so that a message is neither cut at a NUL nor broken by a raw CR.
+inline std::string quote(const std::string& text) {
+  std::string q = "'";
+  for (const char ch : text) {
+    const auto byte = static_cast<unsigned char>(ch);
+    if (byte < 0x20 || byte == 0x7f) {
+      char escape[8];
+      std::snprintf(escape, sizeof escape, "\\x%02x", unsigned(byte));
+      q += escape;
+    } else {
+      q += ch;
+    }
+  }
+  return q + "'";
 }
 
 /// True when all of `text` is one number (strtod syntax, so "nan" and "inf" parse too:

@@ -2,7 +2,9 @@
 #pragma once
 
 #include <array>
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <istream>
 #include <string>
 #include <vector>
@@ -18,6 +20,14 @@ struct PathRow {
   double us = 0;     ///< tangential displacement, m
   double theta = 0;  ///< relative rotation, rad
   double eps = 0;    ///< the sample's axial strain, 1 (0 when the file has no eps column)
+  int line = 0;      ///< the input line it came from (1 = the header)
+};
+
+/// The springs' stiffnesses of the run, for refusing a row whose spring force would overflow.
+struct Stiffness {
+  double kn = 0;  ///< K_n, N/m (Eq. 1)
+  double ks = 0;  ///< K_s, N/m (Eq. 2)
+  double kr = 0;  ///< K_r = K_n B^2 / 12, N m/rad (Eq. 4)
 };
 
 namespace detail {
@@ -34,15 +44,18 @@ inline std::vector<std::string> split_fields(const std::string& line) {
 }
 
 inline const std::array<const char*, 4> column_names{"un", "us", "theta", "eps"};
+inline const std::array<const char*, 3> spring_forces{"K_n un", "K_s us", "K_r theta"};
 inline double PathRow::*const column_fields[4] = {&PathRow::un, &PathRow::us, &PathRow::theta, &PathRow::eps};
 
 }  // namespace detail
 
 /// Reads the whole path; throws input_error naming `source`, the line and the column at the
 /// first problem: an empty input, a header without un, us or theta (or with an unknown or
-/// repeated column), no data row, a short or long row, an empty, non-numeric or non-finite value.
+/// repeated column), no data row, a short or long row, an empty, non-numeric or non-finite value, an
+/// increment (this row minus the previous one) or a spring force (K_n u_n, K_s u_s, K_r theta, and K
+/// times the increment, with `k`) that overflows, and a read error (a directory, an I/O error).
 /// Blank lines are skipped; a UTF-8 byte-order mark and CRLF line ends are accepted.
-inline std::vector<PathRow> read_path(std::istream& in, const std::string& source) {
+inline std::vector<PathRow> read_path(std::istream& in, const std::string& source, const Stiffness& k) {
   std::string line;
   int line_number = 0;
   const auto next_line = [&] {
@@ -51,6 +64,7 @@ inline std::vector<PathRow> read_path(std::istream& in, const std::string& sourc
       if (line_number == 1 && line.compare(0, 3, "\xEF\xBB\xBF") == 0) line.erase(0, 3);
       if (!trim(line).empty()) return true;
     }
+    if (in.bad()) throw input_error(source + ": cannot read: " + std::strerror(errno));
     return false;
   };
   const auto where = [&](std::size_t column) {
@@ -64,8 +78,9 @@ inline std::vector<PathRow> read_path(std::istream& in, const std::string& sourc
   for (std::size_t c = 0; c < header.size(); ++c) {
     int f = 0;
     while (f < 4 && header[c] != detail::column_names[f]) ++f;
-    if (f == 4) throw input_error(where(c) + ": unknown column '" + header[c] + "' (expected un, us, theta, eps)");
-    if (seen[f]) throw input_error(where(c) + ": column '" + header[c] + "' appears twice");
+    if (f == 4)
+      throw input_error(where(c) + ": unknown column " + quote(header[c]) + " (expected un, us, theta, eps)");
+    if (seen[f]) throw input_error(where(c) + ": column " + quote(header[c]) + " appears twice");
     seen[f] = true;
     field_of_column.push_back(f);
   }
@@ -74,7 +89,9 @@ inline std::vector<PathRow> read_path(std::istream& in, const std::string& sourc
       throw input_error(source + ": line " + std::to_string(line_number) + ": missing column '" +
                         detail::column_names[f] + "' (the header needs un, us, theta; eps is optional)");
 
+  const std::array<double, 3> stiffness{k.kn, k.ks, k.kr};
   std::vector<PathRow> rows;
+  PathRow previous;  // the contact starts at zero displacement
   while (next_line()) {
     const std::vector<std::string> fields = detail::split_fields(line);
     if (fields.size() > header.size())
@@ -88,14 +105,24 @@ inline std::vector<PathRow> read_path(std::istream& in, const std::string& sourc
                           std::to_string(header.size()) + " fields)");
       double value;
       if (fields[c].empty()) throw input_error(at + ": empty value");
-      if (!parse_number(fields[c], value)) throw input_error(at + ": '" + fields[c] + "' is not a number");
-      if (!std::isfinite(value)) throw input_error(at + ": '" + fields[c] + "' is not finite");
-      row.*detail::column_fields[field_of_column[c]] = value;
+      if (!parse_number(fields[c], value)) throw input_error(at + ": " + quote(fields[c]) + " is not a number");
+      if (!std::isfinite(value)) throw input_error(at + ": " + quote(fields[c]) + " is not finite");
+      const int f = field_of_column[c];
+      row.*detail::column_fields[f] = value;
+      if (f == 3) continue;  // eps: no spring
+      const double step = value - previous.*detail::column_fields[f];
+      if (!std::isfinite(step))
+        throw input_error(at + ": " + quote(fields[c]) + " minus the previous row's value overflows");
+      const double fk = stiffness[std::size_t(f)];
+      if (!std::isfinite(fk * value) || !std::isfinite(fk * step))
+        throw input_error(at + ": " + quote(fields[c]) + " makes the spring force " +
+                          detail::spring_forces[std::size_t(f)] + " (or its increment) overflow");
     }
+    row.line = line_number;
     rows.push_back(row);
+    previous = row;
   }
   if (rows.empty()) throw input_error(source + ": no data rows after the header");
-  if (in.bad()) throw input_error(source + ": read error");
   return rows;
 }
 

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <initializer_list>
@@ -420,6 +421,71 @@ TEST_CASE("contact_path: bad CSV exits 2 with one message naming the line and co
     for (int i = 0; i < 200; ++i) csv += "1e-6,0,0\n";
     csv += "1e-6,0,oops\n";
     expect_rejected_csv(csv, {"line 202, column 3 (theta)"});
+  }
+}
+
+TEST_CASE("contact_path: valid values whose derived stiffness or force overflows exit 2 naming the option or row",
+          "[contact_path][bad-input]") {
+  const std::string demo = "'" + paths + "/demo.csv'";
+  SECTION("K_r = K_n B^2 / 12 or its inverse not finite and > 0") {
+    expect_rejected(run("--width 1e-200 " + demo), {"--width: invalid parameter 'width' = 1e-200", "B^2 / 12"});
+    expect_rejected(run("--width 1e200 " + demo), {"--width: invalid parameter 'width' = 1e+200", "B^2 / 12"});
+    expect_rejected(run("--kn 1e-308 " + demo), {"--kn: invalid parameter 'kn' = 1e-308", "K_r = K_n B^2 / 12"});
+  }
+  SECTION("an increment or a spring force that overflows") {
+    const std::string swing = "un,us,theta\n0,1e308,0\n0,-1e308,0\n";
+    expect_rejected_csv(swing, {"<stdin>: line 2, column 2 (us): '1e308' makes the spring force K_s us"});
+    // With K_s = 0.5 N/m the forces are finite; the increment -2e308 is not.
+    expect_rejected(run("--ks 0.5 -", &swing),
+                    {"<stdin>: line 3, column 2 (us): '-1e308' minus the previous row's value overflows"});
+    expect_rejected_csv("un,us,theta\n1e308,0,0\n", {"line 2, column 1 (un): '1e308' makes the spring force K_n un"});
+    expect_rejected_csv("theta,un,us\n1e308,0,0\n", {"line 2, column 1 (theta)", "K_r theta"});
+  }
+}
+
+TEST_CASE("contact_path: a result that is not finite exits 3 with nothing on stdout", "[contact_path][bad-input]") {
+  // K_n u_n = 6.2e307 is finite, its energy K_n u_n^2 / 2 is not.
+  const std::string csv = "un,us,theta\n0,0,0\n1e299,0,0\n";
+  const Result r = run("-", &csv);
+  INFO("stderr: " << r.err);
+  CHECK(r.status == 3);
+  CHECK(r.out.empty());
+  CHECK(r.err == "contact_path: <stdin>: line 3: the result e_strain = inf is not finite; nothing printed\n");
+}
+
+TEST_CASE("contact_path: a directory or an unreadable file is named with the cause; control bytes are escaped",
+          "[contact_path][bad-input]") {
+  const std::string directory = "cannot read '" + paths + "': it is a directory";
+  expect_rejected(run("'" + paths + "'"), {directory.c_str()});
+  if (std::filesystem::exists("/proc/self/mem"))  // opens, but read() fails with EIO
+    expect_rejected(run("/proc/self/mem"), {"/proc/self/mem: cannot read: Input/output error"});
+  static const char nul_bytes[] = "un,us,theta\n0,a\0b,0\n";
+  const std::string nul(nul_bytes, sizeof nul_bytes - 1);
+  const Result r = run("-", &nul);
+  expect_rejected(r, {"line 2, column 2 (us): 'a\\x00b' is not a number"});
+  const std::string cr_bytes = "un,us,theta\n0,a\rb,0\n";
+  const Result cr = run("-", &cr_bytes);
+  expect_rejected(cr, {"'a\\x0db' is not a number"});
+  CHECK(cr.err.find('\r') == std::string::npos);
+  expect_rejected(run("--rolling \"$(printf 'a\\rb')\" '" + paths + "/demo.csv'"), {"--rolling: 'a\\x0db'"});
+}
+
+TEST_CASE("contact_path: the sed example of docs/contact_path.md shows the lines it names", "[contact_path][docs]") {
+  std::istringstream doc(slurp(CONTACT_PATH_DOC));
+  const std::string command = "$ contact_path --rnb eq12 examples/contact_path/paths/eq12_strain_sweep.csv | sed -n '";
+  std::string line;
+  while (std::getline(doc, line) && line.rfind(command, 0) != 0) {
+  }
+  REQUIRE(line.rfind(command, 0) == 0);
+  int first = 0, last = 0;
+  REQUIRE(std::sscanf(line.c_str() + command.size(), "%d,%dp'", &first, &last) == 2);
+  std::istringstream out(run_path("eq12_strain_sweep.csv", "--rnb eq12").out);
+  std::vector<std::string> output;
+  for (std::string row; std::getline(out, row);) output.push_back(row);
+  REQUIRE(last <= int(output.size()));
+  for (int k = first; k <= last; ++k) {
+    REQUIRE(std::getline(doc, line));
+    CHECK(line == output[std::size_t(k - 1)]);
   }
 }
 

@@ -85,7 +85,9 @@ int main(int argc, char** argv) {
   for (const char* name : paths) {
     const std::string source = std::string(CONTACT_PATHS) + "/" + name + ".csv";
     std::ifstream in(source);
-    const auto path = contact_path::read_path(in, source);
+    const microcontact::BondedContactd law;  // Table 3: the stiffnesses the rows are checked against
+    const auto path =
+        contact_path::read_path(in, source, {law.normal_stiffness(), law.shear_stiffness(), law.rolling_stiffness()});
     const bool eq12 = std::strcmp(name, "eq12_strain_sweep") == 0;
     const auto results = drive_all(static_cast<law_test::AllCompositions<double>*>(nullptr), path, eq12);
     const std::string file = dir + "/" + name + ".csv";
