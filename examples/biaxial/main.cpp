@@ -15,6 +15,7 @@
 
 #include <array>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <exception>
 #include <filesystem>
@@ -47,6 +48,7 @@ struct BondedWith {
 constexpr double table3_stiffness = 6.2e8;     ///< K_s (and K_n at eta = 1), N/m
 constexpr double table3_shear_strength = 1e4;  ///< R_tb, N
 constexpr double linear_bond_strength = 1e4;   ///< R_nb of the linear model, N
+constexpr double residual_failure = 1.0;       ///< self-check: |energy residual| / E_w beyond this fails the run
 
 double peak_rss_mb() {
   rusage u{};
@@ -111,12 +113,48 @@ void write_plots(const Shearing& sh, double initial_energy, const std::string& d
   cracks.write(dir + "/microcracks_vs_strain.svg");
 }
 
+/// The law of the run; a parameter the library refuses is named by the option that set it.
+template <class Law>
+Law make_law(const mc::Parameters<typename Law::Scalar>& p, const Options& o) {
+  try {
+    return Law(p);
+  } catch (const mc::invalid_parameter& e) {
+    const std::string& name = e.name();
+    const std::string option = name == "kn"      ? "--eta (K_n = eta x 6.2e8 N/m)"
+                               : name == "mu"    ? "--mu"
+                               : name == "width" ? (o.width > 0 ? "--width" : "--beta (B = beta x the mean radius)")
+                                                 : name;
+    throw usage_error("option " + option + ": " + e.what());
+  }
+}
+
+/// The run's own check, after its outputs are written: every row and energy finite and, with the
+/// ledger, the energy residual within residual_failure of the boundary work. Returns the problem, or "".
+std::string self_check(const Shearing& sh, const dem2d::Energy& e, bool ledger) {
+  char text[256];
+  for (const Row& r : sh.rows)
+    for (const double v : {r.deviatoric_stress_mpa, r.volumetric_strain, r.e_boundary, r.e_strain, r.e_friction,
+                           r.e_rolling, r.e_kinetic, r.e_bond, r.e_damping, r.e_residual})
+      if (!std::isfinite(v)) {
+        std::snprintf(text, sizeof text, "a value of the row at axial strain %g is not finite (%g)", r.axial_strain, v);
+        return text;
+      }
+  const double residual = e.boundary > 0 ? std::abs(e.residual()) / e.boundary : 0.0;
+  if (ledger && !(residual <= residual_failure)) {
+    std::snprintf(text, sizeof text,
+                  "the energy residual is %.3g of the boundary work, beyond %g (a stable run stays below 1e-2): "
+                  "the run is not to be trusted",
+                  residual, residual_failure);
+    return text;
+  }
+  return "";
+}
+
 template <class Law, class Ledger>
 int run(const Options& o) {
   using T = typename Law::Scalar;
   const auto start = std::chrono::steady_clock::now();
   Progress progress;
-  std::filesystem::create_directories(o.out);
 
   const std::vector<double> diameters = sample_diameters(o);
   double mean_d = 0;
@@ -133,7 +171,9 @@ int run(const Options& o) {
   dem2d::Settings<T> settings;
   settings.local_damping = T(o.local_damping);
   using WallLaw = dem2d::FrictionlessWall<T>;
-  dem2d::World<Law, WallLaw, Ledger> world(Law(p), WallLaw(wall_parameters), settings);
+  const Law law = make_law<Law>(p, o);  // before the wall's law, which reads the same K_n
+  dem2d::World<Law, WallLaw, Ledger> world(law, WallLaw(wall_parameters), settings);
+  std::filesystem::create_directories(o.out);  // only once every parameter is valid
 
   const Preparation prep = prepare(world, o, diameters, progress);
   progress.note("prepared: " + std::to_string(world.particles().size()) + " disks, " + std::to_string(prep.bonded) +
@@ -243,7 +283,10 @@ int run(const Options& o) {
                 std::to_string(sh.rows[peak].deviatoric_stress_mpa) + " MPa at " +
                 std::to_string(100 * sh.rows[peak].axial_strain) + " %, " + std::to_string(last.microcracks) +
                 " microcracks; outputs in " + o.out);
-  return 0;
+  const std::string problem = self_check(sh, e, o.ledger);
+  if (problem.empty()) return 0;
+  std::fprintf(stderr, "biaxial: self-check failed: %s; outputs kept in %s\n", problem.c_str(), o.out.c_str());
+  return 3;
 }
 
 template <template <class> class Law, class T>
@@ -275,6 +318,9 @@ int main(int argc, char** argv) {
   }
   try {
     return o.scalar == biaxial::Scalar::float32 ? biaxial::with_scalar<float>(o) : biaxial::with_scalar<double>(o);
+  } catch (const biaxial::usage_error& e) {
+    std::fprintf(stderr, "biaxial: %s\n", e.what());
+    return 2;
   } catch (const microcontact::invalid_parameter& e) {
     std::fprintf(stderr, "biaxial: %s\n", e.what());
     return 2;

@@ -1,8 +1,10 @@
 /// @brief Command-line options of the biaxial example, validated at the boundary (docs/biaxial.md).
 #pragma once
 
+#include <cerrno>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 #include <initializer_list>
 #include <stdexcept>
@@ -44,10 +46,15 @@ struct Options {
   double local_damping = 0.7;         ///< Cundall's local damping coefficient
   double confining_mpa = 0.2;
   double porosity = 0.16;  ///< porosity the nominal disk sizes are scaled to (2D)
+  bool force = false;      ///< --force: accept a time-step fraction beyond stable_dt_fraction
   bool help = false;
 
   double preparation_dt_fraction() const { return prepare_dt_fraction > 0 ? prepare_dt_fraction : dt_fraction; }
 };
+
+/// The largest --dt-fraction (and --prepare-dt-fraction) measured stable: the biaxial sweep ran
+/// 0.05 to 0.3 with energy residuals <= 1e-4 (docs/img/biaxial_sweep/sweep.md); at 1 the run blows up.
+inline constexpr double stable_dt_fraction = 0.3;
 
 inline std::string usage_text() {
   return "usage: biaxial [--model nonlinear|linear] [--eta X] [--mu X] [--rolling " +
@@ -56,11 +63,17 @@ inline std::string usage_text() {
          "               [--particles N] [--seed N] [--strain-end X] [--out DIR] [--quick]\n"
          "               [--scalar double|float] [--ledger on|off] [--dt-fraction X] [--width B | --beta X]\n"
          "               [--prepare-dt-fraction X] [--eq12 printed|cancelled]\n"
-         "               [--inertial-number X] [--damping X] [--confining MPA] [--porosity X]\n"
+         "               [--inertial-number X] [--damping X] [--confining MPA] [--porosity X] [--force]\n"
          "The paper's biaxial test (An et al. 2018, section 2.4); see docs/biaxial.md.\n";
 }
 
 namespace detail {
+inline std::string shortest(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", v);
+  return text;
+}
+
 inline double parse_number(const std::string& option, const std::string& text) {
   char* end = nullptr;
   const double v = std::strtod(text.c_str(), &end);
@@ -106,6 +119,8 @@ inline Options parse_options(int argc, const char* const* argv) {
       o.help = true;
     } else if (option == "--quick") {
       o.quick = true;
+    } else if (option == "--force") {
+      o.force = true;
     } else if (option == "--model") {
       o.model = parse_choice<Model>(option, value(), {{"nonlinear", Model::nonlinear}, {"linear", Model::linear}});
     } else if (option == "--rolling") {
@@ -129,8 +144,11 @@ inline Options parse_options(int argc, const char* const* argv) {
     } else if (option == "--seed") {
       const std::string text = value();
       char* end = nullptr;
+      errno = 0;
       o.seed = std::strtoull(text.c_str(), &end, 10);
-      detail::require(!text.empty() && *end == '\0' && text[0] != '-', option, text, "a non-negative integer");
+      detail::require(
+          !text.empty() && *end == '\0' && text.find_first_not_of("0123456789") == std::string::npos && errno != ERANGE,
+          option, text, "an integer in [0, 18446744073709551615]");
     } else if (option == "--strain-end") {
       o.strain_end = number("in (0, 0.3]", [](double v) { return v > 0 && v <= 0.3; });
     } else if (option == "--out") {
@@ -160,6 +178,12 @@ inline Options parse_options(int argc, const char* const* argv) {
     }
   }
   if (o.quick && !particles_given) o.particles = 1000;
+  for (const auto& [option, fraction] :
+       {std::pair{"--dt-fraction", o.dt_fraction}, std::pair{"--prepare-dt-fraction", o.prepare_dt_fraction}})
+    if (fraction > stable_dt_fraction && !o.force)
+      throw usage_error("option " + std::string(option) + ": " + detail::shortest(fraction) +
+                        " is beyond the largest fraction measured stable, " + detail::shortest(stable_dt_fraction) +
+                        " (add --force to run it anyway)");
   return o;
 }
 

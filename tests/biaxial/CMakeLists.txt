@@ -16,7 +16,10 @@ if(TARGET biaxial)
   set_tests_properties(biaxial.quick.outputs PROPERTIES FIXTURES_REQUIRED biaxial_quick)
   # Bad options: exit status 2 and a message that names the option.
   foreach(case "--rolling;sideways;--rolling" "--eta;-1;--eta" "--particles;12.5;--particles" "--frobnicate;;--frobnicate"
-          "--dt-fraction;2;--dt-fraction" "--model;quadratic;--model" "--seed;-3;--seed" "--mu;abc;--mu")
+          "--dt-fraction;2;--dt-fraction" "--model;quadratic;--model" "--seed;-3;--seed" "--mu;abc;--mu"
+          "--dt-fraction;0.5;--dt-fraction: 0.5 is beyond the largest fraction measured stable, 0.3 (add --force"
+          "--prepare-dt-fraction;1;--prepare-dt-fraction: 1 is beyond" "--seed;99999999999999999999999;--seed"
+          "--seed;+5;--seed" "--eta;1e308;option --eta (K_n = eta x 6.2e8 N/m): invalid parameter 'kn' = inf")
     list(GET case 0 option)
     list(GET case 1 value)
     list(GET case 2 named)
@@ -25,4 +28,9 @@ if(TARGET biaxial)
              COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:biaxial> "-DARGS=${option};${value}" -DNAMED=${named}
                      -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_usage_error.cmake)
   endforeach()
+  # An unstable run (forced past the stable step) fails its own check: exit 3, its outputs kept.
+  add_test(NAME biaxial.self_check.unstable
+           COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:biaxial> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/unstable
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_self_check_failure.cmake)
+  set_tests_properties(biaxial.self_check.unstable PROPERTIES TIMEOUT 300)
 endif()
