@@ -6,7 +6,8 @@
 # Environment: BENCH_CPU (the core to pin to with taskset, default 1; empty: no pinning),
 # BENCH_REPETITIONS (default 20), BENCH_MIN_TIME (seconds per repetition, default 0.05): many short
 # repetitions give steadier medians than a few long ones on a busy machine. BENCH_CSV=FILE prints the
-# table of an earlier run's CSV output instead of running.
+# table of an earlier run's CSV output instead of running (BUILD_DIR then only names the compiler).
+# What did not run (say, under --benchmark_filter) is n/a in the tables.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${1:-${TMPDIR:-/tmp}/microcontact-bench}
@@ -15,10 +16,10 @@ cpu=${BENCH_CPU-1}
 repetitions=${BENCH_REPETITIONS:-20}
 min_time=${BENCH_MIN_TIME:-0.05}
 
-cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release \
-  -DMICROCONTACT_BUILD_TESTS=OFF -DMICROCONTACT_BUILD_EXAMPLES=OFF >/dev/null
 csv="$build/bench/contact_bench.csv"
 if [[ -z ${BENCH_CSV:-} ]]; then
+  cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release \
+    -DMICROCONTACT_BUILD_TESTS=OFF -DMICROCONTACT_BUILD_EXAMPLES=OFF >/dev/null
   cmake --build "$build" --target microcontact_bench -j 2 >/dev/null
   pin=()
   if [[ -n $cpu ]] && command -v taskset >/dev/null && taskset -c "$cpu" true 2>/dev/null; then
@@ -39,7 +40,11 @@ echo "medians of $repetitions repetitions, ns per contact update; ratio = time /
 echo
 awk -F, '
   function unquote(s) { gsub(/"/, "", s); return s }
-  function yes(ok) { return ok ? "yes" : "no" }
+  # What did not run (a --benchmark_filter, a failed benchmark) is n/a, never a number or a "yes".
+  function ns_of(k) { return (k in ns) ? sprintf("%.2f", ns[k]) : "n/a" }
+  function ratio(a, b) { return (a in ns) && (b in ns) && ns[b] > 0 ? sprintf("%.3f", ns[a] / ns[b]) : "n/a" }
+  function met(v, limit) { return v == "n/a" ? "n/a" : (v + 0 <= limit ? "yes" : "no") }
+  function of(k, name) { return (k in ns) ? sprintf("%.3f", name == "bonded" ? bonded[k] : sliding[k]) : "n/a" }
   NR == 1 || !header_seen {
     if ($1 == "name") { for (i = 1; i <= NF; ++i) col[unquote($i)] = i; header_seen = 1 }
     next
@@ -56,7 +61,7 @@ awk -F, '
     sliding[key] = $col["sliding"]
   }
   END {
-    if (!("full/double/100000" in ns)) { print "no medians in the output: run with at least 2 repetitions" > "/dev/stderr"; exit 1 }
+    if (length(ns) == 0) { print "no medians in the output: run with at least 2 repetitions" > "/dev/stderr"; exit 1 }
     n = split("handwritten minimal plastic_rolling bonded_rolling full_noledger full nonlinear full_damped", order, " ")
     parts["handwritten"] = "minimal law written by hand (the floor)"
     parts["minimal"] = "LinearNormal + CoulombTangential"
@@ -73,26 +78,27 @@ awk -F, '
       c = order[k]; f = "handwritten/" scalars[s] "/"; p = c "/" scalars[s] "/"
       if (!((p "100000") in ns)) continue
       label = (c == "handwritten") ? "BM_handwritten/minimal" : "BM_contact/" c
-      printf "| `%s/%s` | %s | %s | %d | %.2f | %.3f | %.2f | %.3f | %.2f | %.3f | %.3f | %.3f |\n", label, scalars[s],
-             parts[c], scalars[s], bytes[p "100000"], ns[p "100000"], ns[p "100000"] / ns[f "100000"], ns[p "g100000"],
-             ns[p "g100000"] / ns[f "g100000"], ns[p "10000"], ns[p "10000"] / ns[f "10000"], bonded[p "100000"],
-             sliding[p "100000"]
+      printf "| `%s/%s` | %s | %s | %d | %s | %s | %s | %s | %s | %s | %s | %s |\n", label, scalars[s], parts[c],
+             scalars[s], bytes[p "100000"], ns_of(p "100000"), ratio(p "100000", f "100000"), ns_of(p "g100000"),
+             ratio(p "g100000", f "g100000"), ns_of(p "10000"), ratio(p "10000", f "10000"), of(p "100000", "bonded"),
+             of(p "100000", "sliding")
     }
     print ""
     print "| target (1e5 contacts) | shuffled | met | grouped by bond | met |"
     print "|---|---:|---|---:|---|"
-    a = ns["full/double/100000"]; b = ns["full/double/g100000"]
-    printf "| `full`, double: <= 4 ns per contact | %.2f ns | %s | %.2f ns | %s |\n", a, yes(a <= 4), b, yes(b <= 4)
+    a = ns_of("full/double/100000"); b = ns_of("full/double/g100000")
+    printf "| `full`, double: <= 4 ns per contact | %s | %s | %s | %s |\n", a (a == "n/a" ? "" : " ns"), met(a, 4),
+           b (b == "n/a" ? "" : " ns"), met(b, 4)
     for (s = 1; s <= 2; ++s) {
-      a = ns["full/" scalars[s] "/100000"] / ns["full_noledger/" scalars[s] "/100000"]
-      b = ns["full/" scalars[s] "/g100000"] / ns["full_noledger/" scalars[s] "/g100000"]
-      printf "| ledger, %s: `full` / `full_noledger` <= 1.15 | %.3f | %s | %.3f | %s |\n", scalars[s], a, yes(a <= 1.15), b,
-             yes(b <= 1.15)
+      a = ratio("full/" scalars[s] "/100000", "full_noledger/" scalars[s] "/100000")
+      b = ratio("full/" scalars[s] "/g100000", "full_noledger/" scalars[s] "/g100000")
+      printf "| ledger, %s: `full` / `full_noledger` <= 1.15 | %s | %s | %s | %s |\n", scalars[s], a, met(a, 1.15), b,
+             met(b, 1.15)
     }
     for (s = 1; s <= 2; ++s) {
-      a = ns["minimal/" scalars[s] "/100000"] / ns["handwritten/" scalars[s] "/100000"]
-      b = ns["minimal/" scalars[s] "/g100000"] / ns["handwritten/" scalars[s] "/g100000"]
-      printf "| %s: `minimal` / `BM_handwritten/minimal` <= 1.05 | %.3f | %s | %.3f | %s |\n", scalars[s], a,
-             yes(a <= 1.05), b, yes(b <= 1.05)
+      a = ratio("minimal/" scalars[s] "/100000", "handwritten/" scalars[s] "/100000")
+      b = ratio("minimal/" scalars[s] "/g100000", "handwritten/" scalars[s] "/g100000")
+      printf "| %s: `minimal` / `BM_handwritten/minimal` <= 1.05 | %s | %s | %s | %s |\n", scalars[s], a, met(a, 1.05), b,
+             met(b, 1.05)
     }
   }' "$csv"

@@ -10,3 +10,4 @@ add_subdirectory(biaxial)       # the biaxial example end to end (quick mode)
 add_subdirectory(stability)     # numerical stability (long sweeps carry the label "long")
 add_subdirectory(golden)        # stored responses of every composition along the bundled paths
 add_subdirectory(options)       # each build option works on its own
+add_subdirectory(bench)         # the benchmark scripts' tables
