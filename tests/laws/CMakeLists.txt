@@ -14,6 +14,7 @@ add_executable(microcontact_law_tests
   test_kinematics.cpp
   test_time_step.cpp
   test_parts.cpp
+  test_properties.cpp
 )
 target_link_libraries(microcontact_law_tests PRIVATE microcontact::microcontact microcontact_strict Catch2::Catch2WithMain)
 catch_discover_tests(microcontact_law_tests PROPERTIES FAIL_REGULAR_EXPRESSION "No tests ran")

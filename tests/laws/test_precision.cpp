@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <random>
+#include <type_traits>
 #include <vector>
 
 #include "law_test_support.hpp"
@@ -25,6 +26,8 @@ void compare(std::mt19937_64& rng, double constant_overlap, double bond_strength
   pf.shear_strength = float(pd.shear_strength);
   pf.width = float(pd.width);
   pf.residual = float(pd.residual);
+  pf.damping_normal = float(pd.damping_normal);
+  pf.damping_shear = float(pd.damping_shear);
   const auto path = law_test::random_path<double>(rng, 4, 75, constant_overlap);
   DrivenContact<Law<double>> d(pd);
   DrivenContact<Law<float>> f(pf);
@@ -48,7 +51,31 @@ void compare(std::mt19937_64& rng, double constant_overlap, double bond_strength
     CHECK(rf[k].broke == rd[k].broke);
   }
 }
+
+/// A composition as a template of its scalar, for compare().
+template <class Law>
+struct Rescalable;
+template <class T, template <class> class N, template <class> class S, template <class> class R,
+          template <class> class D>
+struct Rescalable<ContactLaw<T, N, S, R, D>> {
+  template <class U>
+  using in = ContactLaw<U, N, S, R, D>;
+};
 }  // namespace
+
+TEMPLATE_LIST_TEST_CASE("Precision: float against double for every composition, away from the break thresholds",
+                        "[precision][random][properties]", law_test::AllCompositions<double>) {
+  // Eq. 9 softens at R_nb = 1e4 with F_n held (a varying F_n would cross the tension threshold); every
+  // other law takes a varying overlap with R_nb = 1e5 and R_tb = 1e9, which no spring of these paths reaches.
+  constexpr bool nonlinear = std::is_same_v<typename TestType::RollingPart, NonlinearRolling<double>>;
+  Parameters<double> p;
+  p.shear_strength = 1e9;
+  p.residual = 1e-6;
+  p.damping_normal = p.damping_shear = 0.2;
+  std::mt19937_64 rng(24);
+  for (int n = 0; n < 30; ++n)
+    compare<Rescalable<TestType>::template in>(rng, nonlinear ? 1e-5 : -1, nonlinear ? 1e4 : 1e5, p);
+}
 
 TEST_CASE("Precision: float against double, unbonded law with varying F_n (Eqs. 1, 2, 8)", "[precision][random]") {
   std::mt19937_64 rng(21);
