@@ -6,9 +6,6 @@
 // shearing.hpp), the outputs (report.hpp, plot.hpp, pictures.hpp, svg.hpp) and progress.
 //
 // What the integrator could add for this program (worked around here):
-// - dem2d::Microcrack holds the contact point at the break only; with the two disks' indices the
-//   pictures could show each crack where its disks are now. shearing.hpp carries it with the
-//   sample's affine deformation instead.
 // - The laws are fixed when a World is made, so the frictionless radius expansion runs in a second
 //   World and the disks are copied into the run's World afterwards (preparation.hpp).
 #include <sys/resource.h>

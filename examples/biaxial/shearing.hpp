@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdint>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "dem2d/world.hpp"
@@ -48,16 +49,26 @@ inline const std::vector<double>& snapshot_strains() {
 }
 
 namespace detail {
-/// The walls at a step: to carry a microcrack from where it broke to where its material is now.
-struct BoxAt {
-  std::uint64_t step;
-  double left, right, bottom, top;
-};
-
-/// A microcrack's place is recorded when its bond breaks; the pictures show it where the sample's
-/// homogeneous (affine) deformation has carried it since, so that it stays inside the moving walls.
+/// A microcrack where its bond's disks are now: the contact point x_i + (r_i - u_n / 2) n of the pair
+/// (the point where it broke, recorded by dem2d, once its disks have moved with the sample), or the
+/// disk's point on the wall. After the side walls detach, disks move far from the box's affine strain.
 template <class World>
-Snapshot snapshot(const World& world, double strain, const std::vector<BoxAt>& boxes) {
+std::pair<double, double> crack_place(const World& world, const dem2d::Microcrack<typename World::T>& c) {
+  if (!c.tracked) return {double(c.x), double(c.y)};
+  const auto& p = world.particles();
+  const double xi = double(p.x[c.i]), yi = double(p.y[c.i]), ri = double(p.radius[c.i]);
+  if (c.wall) {
+    const auto& n = world.walls()[c.j].normal;
+    return {xi - double(n.x()) * ri, yi - double(n.y()) * ri};
+  }
+  const double dx = double(p.x[c.j]) - xi, dy = double(p.y[c.j]) - yi, d = std::hypot(dx, dy);
+  if (!(d > 0)) return {xi, yi};
+  const double arm = ri - 0.5 * (ri + double(p.radius[c.j]) - d);
+  return {xi + arm * dx / d, yi + arm * dy / d};
+}
+
+template <class World>
+Snapshot snapshot(const World& world, double strain) {
   Snapshot s;
   s.strain = strain;
   const auto& w = world.walls();
@@ -71,11 +82,7 @@ Snapshot snapshot(const World& world, double strain, const std::vector<BoxAt>& b
     if (fn != 0) s.forces.push_back({double(p.x[c.i]), double(p.y[c.i]), double(p.x[c.j]), double(p.y[c.j]), fn});
   }
   for (const auto& c : world.microcracks()) {
-    auto then = std::upper_bound(boxes.begin(), boxes.end(), c.step,
-                                 [](std::uint64_t step, const BoxAt& b) { return step < b.step; });
-    if (then != boxes.begin()) --then;
-    const double x = s.left + (double(c.x) - then->left) / (then->right - then->left) * (s.right - s.left);
-    const double y = s.bottom + (double(c.y) - then->bottom) / (then->top - then->bottom) * (s.top - s.bottom);
+    const auto [x, y] = crack_place(world, c);
     s.cracks.push_back({x, y, c.mode});
   }
   return s;
@@ -113,8 +120,6 @@ Shearing shear(World& world, const Options& o, double d_mean, double density, St
   const std::uint64_t expected = std::uint64_t(o.strain_end / out.strain_rate / dt) + 1;
   out.rows.reserve(std::size_t(o.strain_end / row_every) + 8);
   out.cracks_by_mode.reserve(out.rows.capacity());
-  std::vector<detail::BoxAt> boxes;
-  boxes.reserve(out.rows.capacity());
   std::size_t next_snapshot = 0;
   double next_row = 0;
   out.bond_strength_min = 1e300, out.bond_strength_max = 0;
@@ -138,8 +143,6 @@ Shearing shear(World& world, const Options& o, double d_mean, double density, St
     r.e_damping = e.damping();
     r.e_residual = e.residual();
     out.rows.push_back(r);
-    boxes.push_back({world.steps(), double(w[left].point.x()), double(w[right].point.x()), double(w[bottom].point.y()),
-                     double(w[top].point.y())});
     out.cracks_by_mode.push_back(world.failures());
     if (b.mean_stress() > 0)
       out.inertial_number_max =
@@ -156,7 +159,7 @@ Shearing shear(World& world, const Options& o, double d_mean, double density, St
     const auto& targets = snapshot_strains();
     if (next_snapshot < targets.size() && targets[next_snapshot] <= o.strain_end + 1e-12 &&
         strain >= targets[next_snapshot] - 1e-9) {
-      out.snapshots.push_back(detail::snapshot(world, strain, boxes));
+      out.snapshots.push_back(detail::snapshot(world, strain));
       ++next_snapshot;
     }
     if (strain >= o.strain_end - 1e-12) break;

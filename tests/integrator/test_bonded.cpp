@@ -93,6 +93,7 @@ TEST_CASE("Eq. 1: a bonded pair pulled apart breaks in tension, one microcrack a
   CHECK(world.failures()[int(Failure::tension)] == 1);
   CHECK_THAT(crack.x, WithinAbs(0.5 * (d.x[0] + d.x[1]), 1e-12));  // midway (the pair is symmetric)
   CHECK_THAT(crack.y, WithinAbs(0, 1e-15));
+  CHECK((crack.i == 0 && crack.j == 1 && !crack.wall && crack.tracked));  // the bond's disks, for the pictures
   const dem2d::Energy e = world.energy();
   // Just beyond the break the spring held at most (R_nb + K v dt)^2 / (2 K).
   const double stretch = (strength + p.kn * 1.0 * world.time_step()) / p.kn;

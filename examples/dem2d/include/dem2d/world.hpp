@@ -106,6 +106,11 @@ class World {
     for (std::size_t w = 0; w < same.size(); ++w) same[w] = long(w);
     pairs_.renumber(index, index);
     wall_contacts_.renumber(index, same);
+    for (Microcrack<T>& c : cracks_) {
+      const long i = index[c.i], j = c.wall ? long(c.j) : index[c.j];
+      c.tracked = c.tracked && i >= 0 && j >= 0;
+      if (c.tracked) c.i = std::uint32_t(i), c.j = std::uint32_t(j);
+    }
     dirty_ = true;
   }
 
@@ -206,7 +211,8 @@ class World {
   };
   /// Updates one contact, records a break, and applies its loads to disk i (the caller does body j).
   template <class Law>
-  Loads apply(const Law& law, typename Law::State& s, const microcontact::ContactGeometry<T>& g, std::size_t i);
+  Loads apply(const Law& law, typename Law::State& s, const microcontact::ContactGeometry<T>& g, std::size_t i,
+              std::size_t j, bool wall);
   void rebuild();
   void pair_forces();
   void wall_forces();
@@ -272,13 +278,14 @@ void World<P, W, L>::rebuild() {
 template <class P, class W, class L>
 template <class Law>
 typename World<P, W, L>::Loads World<P, W, L>::apply(const Law& law, typename Law::State& s,
-                                                     const microcontact::ContactGeometry<T>& g, std::size_t i) {
+                                                     const microcontact::ContactGeometry<T>& g, std::size_t i,
+                                                     std::size_t j, bool wall) {
   Particles<T>& p = particles_;
   const microcontact::Response<T> r = law.update(s, g.increment, context_, ledger_);
   if (r.broke != microcontact::Failure::none) {
     ++failures_[int(r.broke)];
     const Vector2<T> at = Vector2<T>(p.x[i], p.y[i]) + g.normal * g.arm_i;  // the contact point
-    cracks_.push_back({at.x(), at.y(), r.broke, steps_});
+    cracks_.push_back({at.x(), at.y(), r.broke, steps_, std::uint32_t(i), std::uint32_t(j), wall, true});
   }
   Loads loads;
   loads.total = microcontact::pair_load(g, r);
@@ -307,7 +314,7 @@ DEM2D_FLATTEN void World<P, W, L>::pair_forces() {
     const std::size_t i = c.i, j = c.j;
     const T dx = p.x[j] - p.x[i], dy = p.y[j] - p.y[i], reach = p.radius[i] + p.radius[j];
     if (dx * dx + dy * dy >= reach * reach && idle(pair_law_, c.state)) continue;
-    const Loads loads = apply(pair_law_, c.state, microcontact::disk_disk(disk(i), disk(j), dt), i);
+    const Loads loads = apply(pair_law_, c.state, microcontact::disk_disk(disk(i), disk(j), dt), i, j, false);
     p.fx[j] -= loads.total.force_i.x();
     p.fy[j] -= loads.total.force_i.y();
     p.torque[j] += loads.total.torque_j;
@@ -329,7 +336,7 @@ void World<P, W, L>::wall_forces() {
     const T gap = (Vector2<T>(p.x[i], p.y[i]) - wall.point).dot(wall.normal);
     if (gap >= p.radius[i] && idle(wall_law_, c.state)) continue;
     const microcontact::ContactGeometry<T> g = microcontact::disk_wall(disk(i), wall.kinematic(moved_velocity_[w]), dt);
-    const Loads loads = apply(wall_law_, c.state, g, i);
+    const Loads loads = apply(wall_law_, c.state, g, i, w, true);
     wall.force -= loads.total.force_i;
     if constexpr (W::DampingPart::present) {
       const microcontact::Response<T> spring{wall_law_.normal_force(c.state), wall_law_.shear_force(c.state),
