@@ -11,3 +11,9 @@ add_subdirectory(stability)     # numerical stability (long sweeps carry the lab
 add_subdirectory(golden)        # stored responses of every composition along the bundled paths
 add_subdirectory(options)       # each build option works on its own
 add_subdirectory(bench)         # the benchmark scripts' tables
+if(MICROCONTACT_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "MICROCONTACT_FUZZ needs clang++ (-fsanitize=fuzzer), not ${CMAKE_CXX_COMPILER_ID}")
+  endif()
+  add_subdirectory(fuzz)        # libFuzzer over contact_path's reader and the laws (clang)
+endif()

@@ -6,8 +6,8 @@ usage() {
 usage: ./tests/run.sh [--fast | --long] [--help]
 
   (none)   what CI runs: g++ and clang++ Release builds of everything with -Wall -Wextra -Werror,
-           a clang++ AddressSanitizer + UndefinedBehaviorSanitizer build of the tests, and every
-           test but the long stability sweeps (CTest label "long")
+           a clang++ AddressSanitizer + UndefinedBehaviorSanitizer build of the tests with a 10 s
+           libFuzzer run (CTest label "fuzz"), and every test but the long stability sweeps (label "long")
   --fast   the edit-compile loop: one g++ Release build and the tests that run in seconds
            (all but the labels long, install and options)
   --long   as without options, plus the long stability sweeps
@@ -55,6 +55,6 @@ case $mode in
     run clang-release "${long}options" -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=clang++
     # The sanitizers check the code the tests run; the benchmarks and the packaging are checked above.
     run sanitize "${long}install|options" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
-      -DMICROCONTACT_SANITIZE=ON -DMICROCONTACT_BUILD_BENCH=OFF
+      -DMICROCONTACT_SANITIZE=ON -DMICROCONTACT_BUILD_BENCH=OFF -DMICROCONTACT_FUZZ=ON
     ;;
 esac
