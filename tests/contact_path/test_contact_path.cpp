@@ -453,7 +453,7 @@ TEST_CASE("contact_path: a result that is not finite exits 3 with nothing on std
   CHECK(r.err == "contact_path: <stdin>: line 3: the result e_strain = inf is not finite; nothing printed\n");
 }
 
-TEST_CASE("contact_path: a directory or an unreadable file is named with the cause; control bytes are escaped",
+TEST_CASE("contact_path: a directory or an unreadable file is named with the cause, and control bytes are escaped",
           "[contact_path][bad-input]") {
   const std::string directory = "cannot read '" + paths + "': it is a directory";
   expect_rejected(run("'" + paths + "'"), {directory.c_str()});

@@ -97,7 +97,7 @@ TEST_CASE("Check mode: a finite increment whose force overflows is caught in the
   CHECK_THAT(o.err, Contains("fn = inf"));
 }
 
-TEST_CASE("Check mode: a negative bond strength or time step is caught; a valid update passes", "[check]") {
+TEST_CASE("Check mode: a negative bond strength or time step is caught, and a valid update passes", "[check]") {
   const DampedBonded law;
   DampedBonded::State s{};
   Increment<double> in;
