@@ -52,9 +52,17 @@ add_test(NAME "Parts: the contract accepts the complete parts"
                  ${CMAKE_CURRENT_SOURCE_DIR}/contract_violation.cpp)
 
 # The headers under a strict host's warnings (strict_host.cpp); Eigen stays a system include, as in a host.
-add_test(NAME "Headers: a host with -Wconversion -Wsign-conversion -Wshadow -Werror compiles them"
-         COMMAND ${CMAKE_CXX_COMPILER} -std=c++17 -fsyntax-only -Wall -Wextra -Wpedantic -Wconversion -Wsign-conversion
-                 -Wshadow -Wdouble-promotion -Werror -I${PROJECT_SOURCE_DIR}/include
-                 "-isystem$<JOIN:$<TARGET_PROPERTY:Eigen3::Eigen,INTERFACE_INCLUDE_DIRECTORIES>,;-isystem>"
-                 ${CMAKE_CURRENT_SOURCE_DIR}/strict_host.cpp
-         COMMAND_EXPAND_LISTS)
+# Once as shipped and once in the check mode (MICROCONTACT_CHECK, docs/using.md).
+foreach(mode "" "MICROCONTACT_CHECK")
+  set(name "Headers: a host with -Wconversion -Wsign-conversion -Wshadow -Werror compiles them")
+  if(mode)
+    string(APPEND name ", with ${mode}")
+  endif()
+  add_test(NAME "${name}"
+           COMMAND ${CMAKE_CXX_COMPILER} -std=c++17 -fsyntax-only -Wall -Wextra -Wpedantic -Wconversion
+                   -Wsign-conversion -Wshadow -Wdouble-promotion -Werror "$<$<BOOL:${mode}>:-D${mode}>"
+                   -I${PROJECT_SOURCE_DIR}/include
+                   "-isystem$<JOIN:$<TARGET_PROPERTY:Eigen3::Eigen,INTERFACE_INCLUDE_DIRECTORIES>,;-isystem>"
+                   ${CMAKE_CURRENT_SOURCE_DIR}/strict_host.cpp
+           COMMAND_EXPAND_LISTS)
+endforeach()
