@@ -49,10 +49,11 @@ int run(const Options& o, const std::vector<PathRow>& path, const std::string& s
                    (force.m + next.m) * in.d_rotation);
     force = next;
     previous = row;
+    const double stored = law.stored_energy(state);
     const std::array<std::pair<const char*, double>, 8> results{{{"fn", next.fn},
                                                                  {"fs", next.fs},
                                                                  {"m", next.m},
-                                                                 {"e_strain", law.stored_energy(state)},
+                                                                 {"e_strain", stored},
                                                                  {"e_slip", ledger.slip},
                                                                  {"e_roll", ledger.rolling},
                                                                  {"e_bond", ledger.bond_total()},
@@ -64,10 +65,10 @@ int run(const Options& o, const std::vector<PathRow>& path, const std::string& s
         return 3;
       }
     char line[512];
-    std::snprintf(
-        line, sizeof line, "%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%d,%s,%.10g,%.10g,%.10g,%.10g,%.10g\n",
-        row.un, row.us, row.theta, row.eps, next.fn, next.fs, next.m, step.bond_strength, Law::bonded(state) ? 1 : 0,
-        to_string(Law::failure(state)), results[3].second, ledger.slip, ledger.rolling, ledger.bond_total(), work);
+    std::snprintf(line, sizeof line,
+                  "%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%d,%s,%.10g,%.10g,%.10g,%.10g,%.10g\n", row.un,
+                  row.us, row.theta, row.eps, next.fn, next.fs, next.m, step.bond_strength, Law::bonded(state) ? 1 : 0,
+                  to_string(Law::failure(state)), stored, ledger.slip, ledger.rolling, ledger.bond_total(), work);
     out += line;
   }
   if (std::fwrite(out.data(), 1, out.size(), stdout) != out.size() || std::fflush(stdout) != 0 || std::ferror(stdout)) {
