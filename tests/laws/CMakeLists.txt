@@ -14,6 +14,7 @@ add_executable(microcontact_law_tests
   test_kinematics.cpp
   test_time_step.cpp
   test_parts.cpp
+  test_properties.cpp
 )
 target_link_libraries(microcontact_law_tests PRIVATE microcontact::microcontact microcontact_strict Catch2::Catch2WithMain)
 catch_discover_tests(microcontact_law_tests PROPERTIES FAIL_REGULAR_EXPRESSION "No tests ran")
@@ -25,6 +26,13 @@ set_source_files_properties(test_fast_math.cpp PROPERTIES COMPILE_OPTIONS -ffast
 target_link_libraries(microcontact_law_fast_math_tests
   PRIVATE microcontact::microcontact microcontact_strict Catch2::Catch2WithMain)
 catch_discover_tests(microcontact_law_fast_math_tests PROPERTIES FAIL_REGULAR_EXPRESSION "No tests ran")
+
+# The check mode (docs/using.md): MICROCONTACT_CHECK changes update(), so its own executable too.
+add_executable(microcontact_law_check_tests test_check.cpp)
+target_compile_definitions(microcontact_law_check_tests PRIVATE MICROCONTACT_CHECK)
+target_link_libraries(microcontact_law_check_tests
+  PRIVATE microcontact::microcontact microcontact_strict Catch2::Catch2WithMain)
+catch_discover_tests(microcontact_law_check_tests PROPERTIES FAIL_REGULAR_EXPRESSION "No tests ran")
 
 # The contract's compile-time messages (docs/laws/parts.md): each build of contract_violation.cpp leaves one
 # member out of a part and must stop with the message that names it; without any left out it compiles.
@@ -44,9 +52,17 @@ add_test(NAME "Parts: the contract accepts the complete parts"
                  ${CMAKE_CURRENT_SOURCE_DIR}/contract_violation.cpp)
 
 # The headers under a strict host's warnings (strict_host.cpp); Eigen stays a system include, as in a host.
-add_test(NAME "Headers: a host with -Wconversion -Wsign-conversion -Wshadow -Werror compiles them"
-         COMMAND ${CMAKE_CXX_COMPILER} -std=c++17 -fsyntax-only -Wall -Wextra -Wpedantic -Wconversion -Wsign-conversion
-                 -Wshadow -Wdouble-promotion -Werror -I${PROJECT_SOURCE_DIR}/include
-                 "-isystem$<JOIN:$<TARGET_PROPERTY:Eigen3::Eigen,INTERFACE_INCLUDE_DIRECTORIES>,;-isystem>"
-                 ${CMAKE_CURRENT_SOURCE_DIR}/strict_host.cpp
-         COMMAND_EXPAND_LISTS)
+# Once as shipped and once in the check mode (MICROCONTACT_CHECK, docs/using.md).
+foreach(mode "" "MICROCONTACT_CHECK")
+  set(name "Headers: a host with -Wconversion -Wsign-conversion -Wshadow -Werror compiles them")
+  if(mode)
+    string(APPEND name ", with ${mode}")
+  endif()
+  add_test(NAME "${name}"
+           COMMAND ${CMAKE_CXX_COMPILER} -std=c++17 -fsyntax-only -Wall -Wextra -Wpedantic -Wconversion
+                   -Wsign-conversion -Wshadow -Wdouble-promotion -Werror "$<$<BOOL:${mode}>:-D${mode}>"
+                   -I${PROJECT_SOURCE_DIR}/include
+                   "-isystem$<JOIN:$<TARGET_PROPERTY:Eigen3::Eigen,INTERFACE_INCLUDE_DIRECTORIES>,;-isystem>"
+                   ${CMAKE_CURRENT_SOURCE_DIR}/strict_host.cpp
+           COMMAND_EXPAND_LISTS)
+endforeach()
