@@ -57,7 +57,14 @@ class ContactLaw {
 
   /// Validates the parameters that the parts use; throws invalid_parameter.
   explicit ContactLaw(const Parameters<T>& p = {}) : normal_(p), tangential_(p), rolling_(p), damping_(p) {
-    if constexpr (contract::constant_stiffness<NormalPart>()) kn_root_ = std::sqrt(normal_stiffness());
+    if constexpr (contract::constant_stiffness<NormalPart>()) {
+      kn_root_ = std::sqrt(normal_stiffness());
+      // K_r follows the normal part's K_n (Eq. 4): with a constant K_n it is known here, once.
+      if constexpr (RollingPart::present) {
+        detail::require_derived("kn", p.kn, rolling_stiffness(), "K_r = K_n B^2 / 12");
+        detail::require_derived("kn", p.kn, T(1) / rolling_stiffness(), "1 / K_r = 12 / (K_n B^2)");
+      }
+    }
     if constexpr (contract::constant_stiffness<TangentialPart>()) ks_root_ = std::sqrt(shear_stiffness());
   }
 
@@ -114,10 +121,7 @@ class ContactLaw {
 
   /// What the parts see of each other in the state `s` (the normal force and stiffness, the bond).
   Coupling<T> coupling(const State& s, T bond_strength = T(0)) const noexcept {
-    Coupling<T> c;
-    c.bond_strength = bond_strength;
-    c.bonded = bonded(s);
-    c.tension = NormalPart::bonded && c.bonded;
+    Coupling<T> c = bond_coupling(s, bond_strength);
     c.fn = normal_.force(s);
     c.fn_compressive = detail::positive_part(c.fn);
     c.kn = normal_.stiffness(s, c);
@@ -149,13 +153,19 @@ class ContactLaw {
   const DampingPart& damping() const noexcept { return damping_; }
 
  private:
+  /// The bond's share of a Coupling: R_nb, whether the bond holds and whether F_n may be tensile.
+  static Coupling<T> bond_coupling(const State& s, T bond_strength) noexcept {
+    Coupling<T> c;
+    c.bond_strength = bond_strength;
+    c.bonded = bonded(s);
+    c.tension = NormalPart::bonded && c.bonded;
+    return c;
+  }
+
   template <class Ledger>
   Response<T> step_contact(State& s, const Increment<T>& in, const StepContext<T>& step,
                            Ledger& ledger) const noexcept {
-    Coupling<T> c;
-    c.bond_strength = step.bond_strength;
-    c.bonded = bonded(s);
-    c.tension = NormalPart::bonded && c.bonded;
+    Coupling<T> c = bond_coupling(s, step.bond_strength);  // the normal part fills in the rest
     Response<T> r;
     if constexpr (has_bond) {
       if (c.bonded) {

@@ -61,9 +61,6 @@ class PlasticRolling {
     detail::require_positive("width", p.width);
     detail::require_derived("width", p.width, width_squared_over_12_, "B^2 / 12");
     detail::require_derived("width", p.width, twelve_over_width_squared_, "12 / B^2");
-    // K_r follows the normal part's K_n (Coupling); checked here at the parameters' K_n (Eq. 4).
-    detail::require_derived("kn", p.kn, p.kn * width_squared_over_12_, "K_r = K_n B^2 / 12");
-    detail::require_derived("kn", p.kn, twelve_over_width_squared_ / p.kn, "1 / K_r = 12 / (K_n B^2)");
   }
 
   T trial(State& s, const Increment<T>& in, const Coupling<T>& c, T& damage) const noexcept {
