@@ -149,11 +149,6 @@ class LawLoop final : public Loop {
   Law law_;
 };
 
-/// The parts a pair_style line may name, slot by slot (the names are the parts' own).
-using NormalParts = PartList<LinearNormal, BondedNormal>;
-using TangentialParts = PartList<NoTangential, CoulombTangential, BondedTangential>;
-using DampingParts = PartList<NoDamping, ViscousDamping>;
-
 /// The loop of the composition named slot by slot; throws std::invalid_argument for an unknown name.
 inline std::unique_ptr<Loop> make_loop(const std::string& normal, const std::string& tangential,
                                        const std::string& rolling, const std::string& damping,

@@ -4,7 +4,10 @@
 #include <stdexcept>
 #include <string>
 
+#include "microcontact/damping.hpp"
+#include "microcontact/normal.hpp"
 #include "microcontact/rolling.hpp"
+#include "microcontact/tangential.hpp"
 
 namespace microcontact {
 
@@ -47,7 +50,10 @@ struct PartList {
   }
 };
 
-/// The rolling parts, for a choice of Eqs. 3-11 on a command line.
-using RollingParts = PartList<NoRolling, PlasticRolling, SimplifiedRolling, NonlinearRolling>;
+/// The bundled parts of each slot, for a choice on a command line or in an input file.
+using NormalParts = PartList<LinearNormal, BondedNormal>;                                       // Eq. 1
+using TangentialParts = PartList<NoTangential, CoulombTangential, BondedTangential>;            // Eq. 2
+using RollingParts = PartList<NoRolling, PlasticRolling, SimplifiedRolling, NonlinearRolling>;  // Eqs. 3-11
+using DampingParts = PartList<NoDamping, ViscousDamping>;
 
 }  // namespace microcontact

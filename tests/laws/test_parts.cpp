@@ -165,6 +165,9 @@ TEST_CASE("Parts: State can be copied with memcpy under -Wall -Werror", "[parts]
 
 TEST_CASE("Parts: a part is chosen by its name (RollingParts), and an unknown name is refused", "[parts]") {
   CHECK(RollingParts::names() == "none|plastic|simplified|nonlinear");
+  CHECK(NormalParts::names() == "linear|bonded");
+  CHECK(TangentialParts::names() == "none|coulomb|bonded");
+  CHECK(DampingParts::names() == "none|viscous");
   CHECK(RollingParts::contains("nonlinear"));
   CHECK_FALSE(RollingParts::contains("Nonlinear"));
   for (const char* name : {"none", "plastic", "simplified", "nonlinear"}) {
