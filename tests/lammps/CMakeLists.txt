@@ -5,20 +5,15 @@ if(NOT TARGET lammps_packing)
 endif()
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 
-add_test(NAME lammps_granular_agreement
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/granular_agreement.sh $<TARGET_FILE:lmp_microcontact>
-                 $<TARGET_FILE:lammps_packing> ${CMAKE_CURRENT_BINARY_DIR}/granular_agreement)
-set_tests_properties(lammps_granular_agreement PROPERTIES LABELS lammps)
-
-add_test(NAME lammps_mpi_equivalence
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mpi_equivalence.sh $<TARGET_FILE:lmp_microcontact>
-                 $<TARGET_FILE:lammps_packing> ${CMAKE_CURRENT_BINARY_DIR}/mpi_equivalence)
-set_tests_properties(lammps_mpi_equivalence PROPERTIES LABELS lammps PROCESSORS 2)
-
-add_test(NAME lammps_restart_equivalence
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/restart_equivalence.sh $<TARGET_FILE:lmp_microcontact>
-                 $<TARGET_FILE:lammps_packing> ${CMAKE_CURRENT_BINARY_DIR}/restart_equivalence)
-set_tests_properties(lammps_restart_equivalence PROPERTIES LABELS lammps PROCESSORS 2)
+# The tests on the packing of bench/lammps: each script's name, and the MPI processes it runs on.
+foreach(case "granular_agreement;1" "mpi_equivalence;2" "restart_equivalence;2")
+  list(GET case 0 name)
+  list(GET case 1 processes)
+  add_test(NAME lammps_${name}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/${name}.sh $<TARGET_FILE:lmp_microcontact> $<TARGET_FILE:lammps_packing>
+                   ${CMAKE_CURRENT_BINARY_DIR}/${name})
+  set_tests_properties(lammps_${name} PROPERTIES LABELS lammps PROCESSORS ${processes})
+endforeach()
 
 add_executable(lammps_bonded_pair bonded_pair.cpp)
 target_link_libraries(lammps_bonded_pair PRIVATE microcontact::microcontact microcontact_strict)
