@@ -174,8 +174,9 @@ int run(const Options& o) {
 
   const Preparation prep = prepare(world, o, diameters, progress);
   progress.note("prepared: " + std::to_string(world.particles().size()) + " disks, " + std::to_string(prep.bonded) +
-                " bonds, porosity " + std::to_string(prep.porosity) +
-                (prep.confined ? "" : " (confinement not converged)"));
+                " bonds, porosity " + std::to_string(prep.porosity) + ", coordination " +
+                std::to_string(prep.coordination) + ", " + std::to_string(prep.grown) + " floating disks grown, " +
+                std::to_string(prep.removed) + " removed");
   // Shearing's own step, when --prepare-dt-fraction set another for the preparation (same critical step).
   const double shearing_dt = prep.dt * (o.dt_fraction / o.preparation_dt_fraction());
   if (o.prepare_dt_fraction > 0) world.settings().time_step = T(shearing_dt);
@@ -228,6 +229,7 @@ int run(const Options& o) {
   grading.add("q", prep.grading.q).add("d_min_m", prep.grading.d_min).add("d_max_m", prep.grading.d_max);
   grading.add("d10_m", prep.d10).add("d30_m", prep.d30).add("d60_m", prep.d60);
   grading.add("c_u", prep.coefficients.uniformity).add("c_c", prep.coefficients.curvature);
+  grading.add("c_u_kept", prep.final_coefficients.uniformity).add("c_c_kept", prep.final_coefficients.curvature);
   grading.add("radius_expansion", prep.expansion);
   Json parameters;
   parameters.add("model", to_string(o.model)).add("rolling", o.rolling);
@@ -247,7 +249,10 @@ int run(const Options& o) {
 
   Json summary;
   summary.add("particles", long(particles)).add("particles_generated", prep.generated);
-  summary.add("floating_removed", prep.removed).add("contacts_bonded_initial", long(prep.bonded));
+  summary.add("floating", prep.floating).add("floating_grown", prep.grown).add("floating_growth_max", prep.growth_max);
+  summary.add("floating_removed", prep.removed)
+      .add("coordination_number", prep.coordination)
+      .add("contacts_bonded_initial", long(prep.bonded));
   summary.add("porosity", prep.porosity).add("mean_radius_m", prep.mean_radius);
   summary.add("sample_width_m", Sand::width).add("sample_height_m", Sand::height);
   summary.add("peak_deviatoric_stress_mpa", sh.rows[peak].deviatoric_stress_mpa);
@@ -266,7 +271,8 @@ int run(const Options& o) {
       .add("strain_rate_per_s", sh.strain_rate)
       .add("platen_speed_m_per_s", sh.platen_speed);
   summary.add("confinement_converged", prep.confined).add("confinement_unbalanced_ratio", prep.unbalanced_ratio);
-  summary.add("confinement_stress_error", prep.stress_error);
+  summary.add("confinement_stress_error", prep.stress_error)
+      .add("confinement_steps", (unsigned long long)prep.confinement_steps);
   summary.add("wall_seconds", wall_seconds).add("preparation_seconds", prep.seconds);
   summary.add("shearing_seconds", sh.seconds);
   const double particle_steps = particles * double(std::max<std::uint64_t>(sh.steps, 1));
@@ -321,6 +327,9 @@ int main(int argc, char** argv) {
   } catch (const microcontact::invalid_parameter& e) {
     std::fprintf(stderr, "biaxial: %s\n", e.what());
     return 2;
+  } catch (const biaxial::preparation_error& e) {
+    std::fprintf(stderr, "biaxial: preparation failed, nothing sheared: %s\n", e.what());
+    return 4;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "biaxial: error: %s\n", e.what());
     return 1;

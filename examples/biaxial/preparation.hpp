@@ -2,9 +2,12 @@
 /// removal of floating disks, bonds on all contacts (docs/biaxial.md).
 #pragma once
 
+#include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <random>
 #include <stdexcept>
 #include <string>
@@ -32,9 +35,10 @@ struct Sand {
 };
 
 struct Preparation {
-  Grading grading;                   ///< the curve, scaled to the disks as generated
-  GradingCoefficients coefficients;  ///< measured on the generated disks
-  double d10 = 0, d30 = 0, d60 = 0;  ///< m, of the generated disks (before expansion)
+  Grading grading;                         ///< the curve, scaled to the disks as generated
+  GradingCoefficients coefficients;        ///< measured on the generated disks
+  GradingCoefficients final_coefficients;  ///< measured on the disks kept, as grown
+  double d10 = 0, d30 = 0, d60 = 0;        ///< m, of the generated disks (before expansion)
   int generated = 0, removed = 0;
   std::size_t bonded = 0;
   double expansion = 0;     ///< final radius / radius at placement
@@ -43,9 +47,19 @@ struct Preparation {
   double dt = 0;            ///< s
   std::uint64_t steps = 0;  ///< all preparation stages
   double seconds = 0;
-  double unbalanced_ratio = 1;  ///< at the end of confinement: mean resultant / mean contact force
-  double stress_error = 1;      ///< at the end of confinement: max |sigma_wall / sigma_c - 1|
-  bool confined = false;        ///< the confinement met its tolerance (else it stopped at its step limit)
+  double unbalanced_ratio = 1;          ///< at the end of confinement: mean resultant / mean contact force
+  double stress_error = 1;              ///< at the end of confinement: max |sigma_wall / sigma_c - 1|
+  std::uint64_t confinement_steps = 0;  ///< steps of the servo stages (2 and after 3)
+  int floating = 0;                     ///< disks with fewer than 2 contacts after the first confinement
+  int grown = 0;                        ///< floating disks grown until they carried 2 contacts
+  double growth_max = 1;                ///< the largest radius growth of a floating disk
+  double coordination = 0;              ///< mean contacts per disk (walls included) when bonds are installed
+  bool confined = false;                ///< the confinement met its tolerance
+};
+
+/// A preparation that did not reach its target: main() exits with status 4 and shears nothing.
+struct preparation_error : std::runtime_error {
+  using std::runtime_error::runtime_error;
 };
 
 namespace detail {
@@ -64,6 +78,107 @@ double unbalanced_ratio(const World& w) {
   }
   if (n == 0 || contact == 0) return 1;
   return (resultant / double(p.size())) / (contact / double(n));
+}
+
+template <class World>
+double mean_radius(const World& w) {
+  double sum = 0;
+  for (const auto r : w.particles().radius) sum += double(r);
+  return sum / double(w.particles().size());
+}
+
+/// The confinement's test: over a window of steps, the mean stress of every wall within 1 % of
+/// `target` and the mean unbalanced-force ratio below 1 %. Runs windows until it holds or
+/// `max_steps` have run; returns whether it held. Records the last window's figures in `prep`.
+template <class World, class Tick>
+bool confine(World& world, double target, std::uint64_t max_steps, Preparation& prep, Tick tick) {
+  constexpr std::uint64_t window = 2000, sample = 20;  // a window: about one wave transit of the sample
+  for (std::uint64_t k = 0; k < max_steps; k += window) {
+    std::array<double, 4> stress{};
+    double ratio = 0;
+    for (std::uint64_t s = 0; s < window; s += sample) {
+      world.run(sample);
+      for (std::size_t w = 0; w < 4; ++w) stress[w] += double(world.wall_stress(w)) / double(window / sample);
+      ratio += unbalanced_ratio(world) / double(window / sample);
+      tick(k + s);
+    }
+    prep.confinement_steps += window;
+    prep.unbalanced_ratio = ratio;
+    prep.stress_error = 0;
+    for (const double s : stress) prep.stress_error = std::max(prep.stress_error, std::abs(s / target - 1));
+    if (prep.stress_error < 0.01 && prep.unbalanced_ratio < 0.01) return prep.confined = true;
+  }
+  return prep.confined = false;
+}
+
+inline std::string not_confined(const Preparation& prep, std::uint64_t max_steps) {
+  char text[320];
+  std::snprintf(text, sizeof text,
+                "the confinement did not converge in %llu steps: a wall's mean stress is %.3g off the target "
+                "(tolerance 0.01) and the unbalanced-force ratio %.3g (tolerance 0.01); raise "
+                "--confinement-steps or check the parameters",
+                (unsigned long long)max_steps, prep.stress_error, prep.unbalanced_ratio);
+  return text;
+}
+
+/// The radius at which disk i touches its second nearest neighbour (disk or wall) with `overlap`, m.
+template <class World>
+double touching_two(const World& w, std::size_t i, double overlap) {
+  const auto& p = w.particles();
+  const double xi = double(p.x[i]), yi = double(p.y[i]);
+  double first = 1e300, second = 1e300;
+  const auto offer = [&](double reach) {
+    if (reach < first)
+      second = first, first = reach;
+    else if (reach < second)
+      second = reach;
+  };
+  for (std::size_t j = 0; j < p.size(); ++j)
+    if (j != i) offer(std::hypot(double(p.x[j]) - xi, double(p.y[j]) - yi) - double(p.radius[j]));
+  for (const auto& wall : w.walls())
+    offer((xi - double(wall.point.x())) * double(wall.normal.x()) +
+          (yi - double(wall.point.y())) * double(wall.normal.y()));
+  return second + overlap;
+}
+
+/// Stage 3: floating disks, fewer than 2 contacts (PFC's floater elimination grows them until they
+/// carry contacts): each grown to touch its two nearest neighbours with `overlap`, then 2000 steps
+/// with the walls' servo on, and again for the disks left floating, for 10 passes; a disk that would
+/// need more than 1.5 times its radius, or floats after the passes, is removed. Counts go to `prep`.
+/// (Default run: 932 floating, 1410 grown as the packing settles around them, 9 removed; C_u 1.543
+/// to 1.522, C_c 1.014 to 1.006; with 1.2 and 5 passes 127 were removed, docs/biaxial.md.)
+template <class World>
+void grow_floaters(World& world, Preparation& prep, double overlap) {
+  using T = typename World::Scalar;
+  constexpr double limit = 1.5;
+  constexpr int passes = 10;
+  const auto& radius = world.particles().radius;
+  const std::vector<double> r0(radius.begin(), radius.end());
+  std::vector<bool> remove(r0.size());
+  for (int pass = 0;; ++pass) {
+    const std::vector<int> n = world.coordination();
+    int floating = 0;
+    for (std::size_t i = 0; i < n.size(); ++i) {
+      if (n[i] >= 2 || remove[i]) continue;
+      ++floating;
+      const double r = touching_two(world, i, overlap);
+      if (pass == passes || r > limit * r0[i])
+        remove[i] = true;
+      else if (r > double(radius[i]))
+        world.set_radius(i, T(r));
+    }
+    if (pass == 0) prep.floating = floating;
+    if (floating == 0 || pass == passes) break;
+    world.run(2000);
+  }
+  for (std::size_t i = 0; i < r0.size(); ++i) {
+    const double growth = double(radius[i]) / r0[i];
+    if (remove[i])
+      ++prep.removed;
+    else if (growth > 1)
+      ++prep.grown, prep.growth_max = std::max(prep.growth_max, growth);
+  }
+  if (prep.removed > 0) world.remove_particles(remove);
 }
 
 template <class World>
@@ -91,9 +206,10 @@ inline std::vector<double> sample_diameters(const Options& o) {
 /// (1) disks drawn from the grading, scaled to fill the box at `o.porosity`, placed at random with
 /// radii shrunk to an area fraction of 0.45, then grown back (radius expansion, frictionless, in the
 /// fixed box) until the walls feel the confining pressure; (2) servo walls hold `o.confining_mpa`
-/// on all four sides with friction on until the stresses are within 1 % and the unbalanced-force
-/// ratio is below 1 %; (3) disks with fewer than 2 contacts are removed (one pass); (4) a bond on
-/// every disk-disk contact.
+/// on all four sides with friction on; (3) floating disks grown until they carry contacts
+/// (detail::grow_floaters), and the servo again until every wall's stress, averaged over a window,
+/// is within 1 % and the unbalanced-force ratio below 1 % (detail::confine), else preparation_error;
+/// (4) a bond on every disk-disk contact.
 template <class World>
 Preparation prepare(World& world, const Options& o, const std::vector<double>& d, Progress& progress) {
   using T = typename World::Scalar;
@@ -163,42 +279,39 @@ Preparation prepare(World& world, const Options& o, const std::vector<double>& d
   add_box(world, Sand::width, Sand::height);
   prep.dt = o.preparation_dt_fraction() * double(world.critical_time_step());
   world.settings().time_step = T(prep.dt);
-  for (std::size_t w = 0; w < 4; ++w) detail::set_servo(world, w, target, 0.02);
-  const auto confine = [&](std::uint64_t min_steps, std::uint64_t max_steps) {
+  // The servo's speed limit: a tenth of a typical contact overlap (sigma_c d_mean t / K_n) per step,
+  // a guard against a wall with few contacts, well above what the gain asks once the walls are loaded.
+  const double overlap = target * 2 * detail::mean_radius(world) * double(world.settings().thickness) /
+                         double(world.wall_law().normal_stiffness());
+  for (std::size_t w = 0; w < 4; ++w) detail::set_servo(world, w, target, 0.1 * overlap / prep.dt);
+  const auto confine = [&](std::uint64_t max_steps) {
     progress.stage("confinement");
-    for (std::uint64_t k = 0; k < max_steps; k += 200) {
-      world.run(200);
-      progress.update(double(k) / double(max_steps), k, 0);
-      if (k < min_steps) continue;
-      prep.unbalanced_ratio = detail::unbalanced_ratio(world);
-      prep.stress_error = 0;
-      for (std::size_t w = 0; w < 4; ++w)
-        prep.stress_error = std::max(prep.stress_error, std::abs(double(world.wall_stress(w)) / target - 1));
-      if (prep.unbalanced_ratio < 0.01 && prep.stress_error < 0.01) return true;
-    }
-    return false;
+    return detail::confine(world, target, max_steps, prep,
+                           [&](std::uint64_t k) { progress.update(double(k) / double(max_steps), k, 0); });
   };
-  prep.confined = confine(2000, 40000);
+  confine(o.confinement_steps);
 
-  // Stage 3: floating disks (fewer than 2 contacts), removed in one pass as in PFC.
-  {
-    const std::vector<int> n = world.coordination();
-    std::vector<bool> remove(n.size());
-    for (std::size_t i = 0; i < n.size(); ++i) prep.removed += (remove[i] = n[i] < 2);
-    if (prep.removed > 0) world.remove_particles(remove);
-  }
-  if (prep.removed > 0) prep.confined = confine(1000, 20000) && prep.confined;
+  // Stage 3: floating disks grown until they carry contacts; the few that cannot are removed.
+  progress.stage("floaters");
+  detail::grow_floaters(world, prep, overlap);
+  if (!confine(o.confinement_steps)) throw preparation_error(detail::not_confined(prep, o.confinement_steps));
 
   // Stage 4: bonds on all contacts.
   prep.bonded = world.install_bonds(T(0));
   const BoxState box = measure_box(world);
   const auto& p = world.particles();
   double area = 0, radius = 0;
+  std::vector<double> kept(p.size());
   for (std::size_t i = 0; i < p.size(); ++i) {
+    kept[i] = 2 * double(p.radius[i]);
     area += 3.14159265358979323846 * double(p.radius[i]) * double(p.radius[i]);
     radius += double(p.radius[i]);
   }
   prep.porosity = 1 - area / (box.width * box.height);
+  prep.final_coefficients = grading_coefficients(kept);
+  double contacts = 0;
+  for (const int n : world.coordination()) contacts += n;
+  prep.coordination = contacts / double(p.size());
   prep.mean_radius = radius / double(p.size());
   prep.steps += world.steps();
   prep.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
