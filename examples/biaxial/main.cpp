@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "conventions.hpp"
 #include "dem2d/world.hpp"
 #include "microcontact/bond_strength.hpp"
 #include "microcontact/contact_law.hpp"
@@ -158,8 +159,9 @@ int run(const Options& o) {
   for (double d : diameters) mean_d += d;
   mean_d /= double(diameters.size());
   mc::Parameters<T> p;
-  p.ks = T(table3_stiffness);
-  p.kn = T(o.eta * table3_stiffness);  // docs/paper.md, section 1: K_s held, K_n = eta K_s
+  const Stiffnesses k = contact_stiffnesses(o, table3_stiffness);
+  p.ks = T(k.ks);
+  p.kn = T(k.kn);
   p.mu = T(o.mu);
   p.shear_strength = T(table3_shear_strength);
   p.width = T(o.width > 0 ? o.width : o.beta * 0.5 * mean_d);  // B = beta x mean radius (nominal sizes)
@@ -183,9 +185,12 @@ int run(const Options& o) {
   const double initial_energy = world.energy().strain + world.energy().kinetic;
 
   const auto eq12 = o.eq12 == Eq12Form::cancelled ? mc::Eq12Strength<T>::cancelled() : mc::Eq12Strength<T>();
+  const HeldEq12<T> held;
   const mc::ConstantStrength<T> constant{T(linear_bond_strength)};
   const bool nonlinear = o.model == Model::nonlinear;
-  const auto strength = [&](T strain) { return nonlinear ? eq12(strain) : constant(strain); };
+  const auto strength = [&](T strain) {
+    return !nonlinear ? constant(strain) : o.eq12 == Eq12Form::held ? held(strain) : eq12(strain);
+  };
   const Shearing sh = shear(world, o, 2 * prep.mean_radius, Sand::density, strength, progress);
 
   // Outputs.
@@ -235,10 +240,12 @@ int run(const Options& o) {
   parameters.add("model", to_string(o.model)).add("rolling", o.rolling);
   parameters.add("kn_n_per_m", double(p.kn)).add("ks_n_per_m", double(p.ks)).add("eta", o.eta).add("mu", o.mu);
   parameters.add("r_tb_n", double(p.shear_strength));
-  parameters.add("r_nb", !nonlinear ? "10000 N"
-                         : o.eq12 == Eq12Form::cancelled
-                             ? "Eq. 12 cancelled at the axial strain, clamped to [0, 2 R_nb(0)]"
-                             : "Eq. 12 at the axial strain, clamped to [0, 20820] N");
+  parameters.add("r_nb",
+                 !nonlinear                      ? "10000 N"
+                 : o.eq12 == Eq12Form::cancelled ? "Eq. 12 cancelled at the axial strain, clamped to [0, 2 R_nb(0)]"
+                 : o.eq12 == Eq12Form::held      ? "Eq. 12 at the axial strain, held at 10410 N across its pole windows"
+                                                 : "Eq. 12 at the axial strain, clamped to [0, 20820] N");
+  parameters.add("stiffness", to_string(o.stiffness)).add("eta_holds", to_string(o.eta_holds));
   parameters.add("eq12", to_string(o.eq12)).add("prepare_dt_fraction", o.preparation_dt_fraction());
   parameters.add("width_b_m", double(p.width)).add("beta", o.width > 0 ? double(p.width) / (0.5 * mean_d) : o.beta);
   parameters.add("density_kg_per_m3", Sand::density).add("thickness_m", 1.0);
@@ -251,6 +258,7 @@ int run(const Options& o) {
   summary.add("particles", long(particles)).add("particles_generated", prep.generated);
   summary.add("floating", prep.floating).add("floating_grown", prep.grown).add("floating_growth_max", prep.growth_max);
   summary.add("floating_removed", prep.removed)
+      .add("floating_at_bonding", prep.floating_left)
       .add("coordination_number", prep.coordination)
       .add("contacts_bonded_initial", long(prep.bonded));
   summary.add("porosity", prep.porosity).add("mean_radius_m", prep.mean_radius);

@@ -23,14 +23,16 @@ struct usage_error : std::runtime_error {
 
 enum class Model { nonlinear, linear };
 enum class Scalar { float64, float32 };
-enum class Eq12Form { printed, cancelled };
+enum class Eq12Form { printed, cancelled, held };
+enum class Stiffness { contact, particle };  ///< what Table 3's 6.2e8 N/m is (docs/biaxial.md, conventions)
+enum class EtaHolds { ks, kn };              ///< which stiffness stays at 6.2e8 N/m when eta changes
 
 struct Options {
   Model model = Model::nonlinear;      ///< nonlinear: R_nb from Eq. 12 at the axial strain; linear: 10 kN
   double eta = 1.0;                    ///< K_n / K_s, with K_s held at 620 MN/m
   double mu = 0.3;                     ///< friction coefficient (Table 3)
   std::string rolling = "simplified";  ///< a name of microcontact::RollingParts
-  int particles = 6000;
+  int particles = 6000;  ///< 0: from the grading at Fujian sand's size and the porosity (--particles auto)
   std::uint64_t seed = 1;
   double strain_end = 0.15;
   std::string out = "out/biaxial";
@@ -39,11 +41,13 @@ struct Options {
   bool ledger = true;
   double dt_fraction = 0.2;           ///< time step / smallest critical step of one contact
   double prepare_dt_fraction = 0;     ///< the same for generation and confinement; 0 = dt_fraction
-  Eq12Form eq12 = Eq12Form::printed;  ///< Eq. 12 as printed, or with its pole-zero pairs cancelled
-  double width = 0;                   ///< contact width B, m; 0 = beta x mean radius
-  double beta = 1.0;                  ///< B = beta r_mean
-  double inertial_number = 1e-3;      ///< I reached if the mean stress fell to half the confinement: sets the rate
-  double local_damping = 0.7;         ///< Cundall's local damping coefficient
+  Eq12Form eq12 = Eq12Form::printed;  ///< Eq. 12 as printed (clamped), cancelled, or held across the poles
+  Stiffness stiffness = Stiffness::contact;
+  EtaHolds eta_holds = EtaHolds::ks;
+  double width = 0;               ///< contact width B, m; 0 = beta x mean radius
+  double beta = 1.0;              ///< B = beta r_mean
+  double inertial_number = 1e-3;  ///< I reached if the mean stress fell to half the confinement: sets the rate
+  double local_damping = 0.7;     ///< Cundall's local damping coefficient
   double confining_mpa = 0.2;
   double porosity = 0.16;                    ///< porosity the nominal disk sizes are scaled to (2D)
   std::uint64_t confinement_steps = 400000;  ///< step budget of each servo stage of the preparation
@@ -63,7 +67,8 @@ inline std::string usage_text() {
          "]\n"
          "               [--particles N] [--seed N] [--strain-end X] [--out DIR] [--quick]\n"
          "               [--scalar double|float] [--ledger on|off] [--dt-fraction X] [--width B | --beta X]\n"
-         "               [--prepare-dt-fraction X] [--eq12 printed|cancelled]\n"
+         "               [--prepare-dt-fraction X] [--eq12 printed|cancelled|held]\n"
+         "               [--stiffness contact|particle] [--eta-holds ks|kn] [--particles auto]\n"
          "               [--inertial-number X] [--damping X] [--confining MPA] [--porosity X] [--force]\n"
          "               [--confinement-steps N]\n"
          "The paper's biaxial test (An et al. 2018, section 2.4); see docs/biaxial.md.\n";
@@ -138,9 +143,13 @@ inline Options parse_options(int argc, const char* const* argv) {
       o.eta = number("> 0", [](double v) { return v > 0; });
     } else if (option == "--mu") {
       o.mu = number(">= 0", [](double v) { return v >= 0; });
+    } else if (option == "--particles" && i + 1 < argc && std::string(argv[i + 1]) == "auto") {
+      o.particles = 0;
+      particles_given = true;
+      ++i;
     } else if (option == "--particles") {
-      const double v =
-          number("an integer in [50, 1000000]", [](double v) { return v >= 50 && v <= 1e6 && v == std::floor(v); });
+      const double v = number("an integer in [50, 1000000] or auto",
+                              [](double v) { return v >= 50 && v <= 1e6 && v == std::floor(v); });
       o.particles = int(v);
       particles_given = true;
     } else if (option == "--seed") {
@@ -161,8 +170,14 @@ inline Options parse_options(int argc, const char* const* argv) {
     } else if (option == "--prepare-dt-fraction") {
       o.prepare_dt_fraction = number("in (0, 1]", [](double v) { return v > 0 && v <= 1; });
     } else if (option == "--eq12") {
-      o.eq12 =
-          parse_choice<Eq12Form>(option, value(), {{"printed", Eq12Form::printed}, {"cancelled", Eq12Form::cancelled}});
+      o.eq12 = parse_choice<Eq12Form>(
+          option, value(),
+          {{"printed", Eq12Form::printed}, {"cancelled", Eq12Form::cancelled}, {"held", Eq12Form::held}});
+    } else if (option == "--stiffness") {
+      o.stiffness = parse_choice<Stiffness>(option, value(),
+                                            {{"contact", Stiffness::contact}, {"particle", Stiffness::particle}});
+    } else if (option == "--eta-holds") {
+      o.eta_holds = parse_choice<EtaHolds>(option, value(), {{"ks", EtaHolds::ks}, {"kn", EtaHolds::kn}});
     } else if (option == "--width") {
       o.width = number("> 0 (m)", [](double v) { return v > 0; });
     } else if (option == "--beta") {
@@ -193,7 +208,11 @@ inline Options parse_options(int argc, const char* const* argv) {
 }
 
 inline const char* to_string(Model m) { return m == Model::linear ? "linear" : "nonlinear"; }
-inline const char* to_string(Eq12Form f) { return f == Eq12Form::cancelled ? "cancelled" : "printed"; }
+inline const char* to_string(Eq12Form f) {
+  return f == Eq12Form::cancelled ? "cancelled" : f == Eq12Form::held ? "held" : "printed";
+}
+inline const char* to_string(Stiffness s) { return s == Stiffness::particle ? "particle" : "contact"; }
+inline const char* to_string(EtaHolds h) { return h == EtaHolds::kn ? "kn" : "ks"; }
 inline const char* to_string(Scalar s) { return s == Scalar::float32 ? "float" : "double"; }
 
 }  // namespace biaxial

@@ -14,6 +14,7 @@
 #include <type_traits>
 #include <vector>
 
+#include "conventions.hpp"
 #include "dem2d/world.hpp"
 #include "grading.hpp"
 #include "microcontact/contact_law.hpp"
@@ -54,6 +55,7 @@ struct Preparation {
   int grown = 0;                        ///< floating disks grown until they carried 2 contacts
   double growth_max = 1;                ///< the largest radius growth of a floating disk
   double coordination = 0;              ///< mean contacts per disk (walls included) when bonds are installed
+  int floating_left = 0;                ///< disks with fewer than 2 contacts when bonds are installed
   bool confined = false;                ///< the confinement met its tolerance
 };
 
@@ -197,7 +199,10 @@ void set_servo(World& w, std::size_t wall, double stress, double max_speed) {
 /// scaled so that they fill the sample at `o.porosity` (m). Uses its own random stream of `o.seed`.
 inline std::vector<double> sample_diameters(const Options& o) {
   std::mt19937_64 rng(o.seed);
-  std::vector<double> d = Grading::fit(Sand::uniformity, Sand::curvature).sample(o.particles, rng);
+  const int n = o.particles > 0
+                    ? o.particles
+                    : particles_from_grading(Sand::width * Sand::height, o.porosity, Sand::uniformity, Sand::curvature);
+  std::vector<double> d = Grading::fit(Sand::uniformity, Sand::curvature).sample(n, rng);
   scale_to_area(d, Sand::width * Sand::height, 1 - o.porosity);
   return d;
 }
@@ -230,7 +235,7 @@ Preparation prepare(World& world, const Options& o, const std::vector<double>& d
   const double shrink = std::sqrt(placed_fraction / (1 - o.porosity));
   std::vector<double> r(d.size());
   for (std::size_t i = 0; i < d.size(); ++i) r[i] = 0.5 * shrink * d[i];
-  progress.note("placing " + std::to_string(o.particles) + " disks");
+  progress.note("placing " + std::to_string(d.size()) + " disks");
   const std::vector<Point> at = place_disks(r, Sand::width, Sand::height, rng);
 
   // The time step: a fraction of the critical step of the smallest disk at its nominal size, with the
@@ -310,7 +315,7 @@ Preparation prepare(World& world, const Options& o, const std::vector<double>& d
   prep.porosity = 1 - area / (box.width * box.height);
   prep.final_coefficients = grading_coefficients(kept);
   double contacts = 0;
-  for (const int n : world.coordination()) contacts += n;
+  for (const int n : world.coordination()) contacts += n, prep.floating_left += n < 2;
   prep.coordination = contacts / double(p.size());
   prep.mean_radius = radius / double(p.size());
   prep.steps += world.steps();

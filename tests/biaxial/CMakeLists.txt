@@ -28,6 +28,18 @@ if(TARGET biaxial)
              COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:biaxial> "-DARGS=${option};${value}" -DNAMED=${named}
                      -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_usage_error.cmake)
   endforeach()
+  # The prepared sample (floating disks grown, confinement converged) over seeds, mu and eta.
+  foreach(case "seed1;--seed;1" "seed2;--seed;2" "mu01;--mu;0.1" "mu05_seed3;--mu;0.5;--seed;3" "eta15;--eta;1.5")
+    list(POP_FRONT case id)
+    add_test(NAME biaxial.preparation.${id}
+             COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/check_preparation.py $<TARGET_FILE:biaxial>
+                     ${CMAKE_CURRENT_BINARY_DIR}/preparation_${id} --quick ${case})
+    set_tests_properties(biaxial.preparation.${id} PROPERTIES TIMEOUT 300)
+  endforeach()
+  # A confinement that does not converge stops the run: exit 4, a message, nothing sheared.
+  add_test(NAME biaxial.preparation.not_converged
+           COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:biaxial> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/not_converged
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_preparation_failure.cmake)
   # An unstable run (forced past the stable step) fails its own check: exit 3, its outputs kept.
   add_test(NAME biaxial.self_check.unstable
            COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:biaxial> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/unstable
