@@ -44,10 +44,10 @@ struct Options {
   Eq12Form eq12 = Eq12Form::printed;  ///< Eq. 12 as printed (clamped), cancelled, or held across the poles
   Stiffness stiffness = Stiffness::contact;
   EtaHolds eta_holds = EtaHolds::ks;
-  double width = 0;               ///< contact width B, m; 0 = beta x mean radius
-  double beta = 1.0;              ///< B = beta r_mean
-  double inertial_number = 1e-3;  ///< I reached if the mean stress fell to half the confinement: sets the rate
-  double local_damping = 0.7;     ///< Cundall's local damping coefficient
+  double width = 0;                 ///< contact width B, m; 0 = beta x mean radius
+  double beta = 1.0;                ///< B = beta r_mean
+  double inertial_number = 2.5e-4;  ///< I reached if the mean stress fell to half the confinement: sets the rate
+  double local_damping = 0.7;       ///< Cundall's local damping coefficient
   double confining_mpa = 0.2;
   double porosity = 0.16;                    ///< porosity the nominal disk sizes are scaled to (2D)
   std::uint64_t confinement_steps = 400000;  ///< step budget of each servo stage of the preparation
@@ -61,6 +61,15 @@ struct Options {
 /// 0.05 to 0.3 with energy residuals <= 1e-4 (docs/img/biaxial_sweep/sweep.md); at 1 the run blows up.
 inline constexpr double stable_dt_fraction = 0.3;
 
+namespace detail {
+inline std::string shortest(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", v);
+  return text;
+}
+
+}  // namespace detail
+
 inline std::string usage_text() {
   return "usage: biaxial [--model nonlinear|linear] [--eta X] [--mu X] [--rolling " +
          microcontact::RollingParts::names() +
@@ -69,18 +78,14 @@ inline std::string usage_text() {
          "               [--scalar double|float] [--ledger on|off] [--dt-fraction X] [--width B | --beta X]\n"
          "               [--prepare-dt-fraction X] [--eq12 printed|cancelled|held]\n"
          "               [--stiffness contact|particle] [--eta-holds ks|kn] [--particles auto]\n"
-         "               [--inertial-number X] [--damping X] [--confining MPA] [--porosity X] [--force]\n"
+         "               [--inertial-number X (default " +
+         detail::shortest(Options{}.inertial_number) +
+         ")] [--damping X] [--confining MPA] [--porosity X] [--force]\n"
          "               [--confinement-steps N]\n"
          "The paper's biaxial test (An et al. 2018, section 2.4); see docs/biaxial.md.\n";
 }
 
 namespace detail {
-inline std::string shortest(double v) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%g", v);
-  return text;
-}
-
 inline double parse_number(const std::string& option, const std::string& text) {
   char* end = nullptr;
   const double v = std::strtod(text.c_str(), &end);

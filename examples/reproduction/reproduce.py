@@ -1,0 +1,491 @@
+#!/usr/bin/env python3
+"""The paper's studies (An et al. 2018, section 3) with the biaxial example, each on several seeds, and
+docs/reproduction.md with its figures regenerated from the runs (docs/reproduction.md says what each
+study is and how it is judged).
+
+usage: reproduce.py BIAXIAL OUT DOCS [--jobs N] [--seeds N]
+
+BIAXIAL the biaxial program; OUT the folder of the runs (a run whose summary.json is there with the same
+arguments is not run again); DOCS the docs folder to write reproduction.md and img/reproduction/ into."""
+import argparse
+import concurrent.futures as futures
+import csv
+import json
+import math
+import os
+import shutil
+import statistics
+import subprocess
+import sys
+import time
+
+# ---- the runs -----------------------------------------------------------------------------------------
+
+
+def study_runs(seeds):
+    """name -> biaxial arguments. Base: the defaults (nonlinear model, eta 1, mu 0.3)."""
+    runs = {}
+    for s in range(1, seeds + 1):
+        runs[f"base_s{s}"] = ["--seed", str(s)]
+        runs[f"linear_s{s}"] = ["--seed", str(s), "--model", "linear"]
+        for eta in ("1.3", "1.5"):
+            runs[f"eta{eta}_s{s}"] = ["--seed", str(s), "--eta", eta]
+        for mu in ("0.1", "0.5"):
+            runs[f"mu{mu}_s{s}"] = ["--seed", str(s), "--mu", mu]
+    # The rate check: the default rate halved.
+    runs["halfrate_s1"] = ["--seed", "1", "--inertial-number", "HALF"]
+    # The conventions the paper leaves open, each against base_s1 (to the peak where only it is asked).
+    runs["particle_stiffness_s1"] = ["--seed", "1", "--stiffness", "particle", "--strain-end", "0.06"]
+    runs["eta1.5_holds_kn_s1"] = ["--seed", "1", "--eta", "1.5", "--eta-holds", "kn", "--strain-end", "0.06"]
+    runs["particles_auto_s1"] = ["--seed", "1", "--particles", "auto", "--strain-end", "0.06"]
+    runs["eq12_cancelled_s1"] = ["--seed", "1", "--eq12", "cancelled"]
+    runs["eq12_held_s1"] = ["--seed", "1", "--eq12", "held"]
+    return runs
+
+
+def default_inertial_number(biaxial):
+    help_text = subprocess.run([biaxial, "--help"], capture_output=True, text=True).stdout
+    marker = "--inertial-number X (default "
+    at = help_text.find(marker)
+    if at < 0:
+        sys.exit(f"reproduce.py: {biaxial} --help does not state the default inertial number")
+    return float(help_text[at + len(marker):help_text.index(")", at)])
+
+
+def run_one(biaxial, out, name, args):
+    folder = os.path.join(out, name)
+    stamp = os.path.join(folder, "arguments.json")
+    summary = os.path.join(folder, "summary.json")
+    if os.path.isfile(summary) and os.path.isfile(stamp):
+        with open(stamp) as f:
+            if json.load(f) == args:
+                return name, 0.0
+    shutil.rmtree(folder, ignore_errors=True)
+    start = time.time()
+    done = subprocess.run([biaxial, *args, "--out", folder], stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
+                          text=True)
+    if done.returncode != 0:
+        raise RuntimeError(f"run {name} ({' '.join(args)}) failed with status {done.returncode}: "
+                           f"{done.stderr.strip()[-500:]}")
+    with open(stamp, "w") as f:
+        json.dump(args, f)
+    return name, time.time() - start
+
+
+def load(out, name):
+    folder = os.path.join(out, name)
+    with open(os.path.join(folder, "summary.json")) as f:
+        s = json.load(f)
+    with open(os.path.join(folder, "stress_strain.csv")) as f:
+        rows = list(csv.DictReader(f))
+    table = {k: [float(r[k]) for r in rows] for k in rows[0]}
+    e0 = s["energies_final_j"]["e_initial"]
+    # Eq. 18, the paper's bond energy: E_b = E_w + E_0 - E_s - E_f - E_r - E_k.
+    table["e_bond_eq18"] = [w + e0 - st - f - r - k for w, st, f, r, k in zip(
+        table["e_boundary"], table["e_strain"], table["e_friction"], table["e_rolling"], table["e_kinetic"])]
+    return {"summary": s, "table": table, "folder": folder}
+
+
+# ---- measures -----------------------------------------------------------------------------------------
+
+
+def at_strain(run, column, strain):
+    """Linear interpolation of a column at an axial strain."""
+    x, y = run["table"]["axial_strain"], run["table"][column]
+    for k in range(1, len(x)):
+        if x[k] >= strain:
+            t = (strain - x[k - 1]) / (x[k] - x[k - 1])
+            return y[k - 1] + t * (y[k] - y[k - 1])
+    return y[-1]
+
+
+def peak(run):
+    return run["summary"]["peak_deviatoric_stress_mpa"]
+
+
+def peak_strain(run):
+    return run["summary"]["axial_strain_at_peak"]
+
+
+def residual(run):
+    """Residual strength: the mean deviatoric stress over the last 2 % of strain, MPa."""
+    x, q = run["table"]["axial_strain"], run["table"]["deviatoric_stress_mpa"]
+    tail = [v for s, v in zip(x, q) if s >= x[-1] - 0.02]
+    return sum(tail) / len(tail)
+
+
+def modulus(run):
+    """Initial modulus: deviatoric stress at 0.5 % strain over 0.5 %, MPa."""
+    return at_strain(run, "deviatoric_stress_mpa", 0.005) / 0.005
+
+
+def final(column):
+    return lambda run: run["table"][column][-1]
+
+
+def yield_strain(run):
+    """The yield point of the crack curve: the strain at which the cracks pass 1 % of the bonds."""
+    bonds = run["summary"]["contacts_bonded_initial"]
+    for s, n in zip(run["table"]["axial_strain"], run["table"]["microcracks"]):
+        if n >= 0.01 * bonds:
+            return s
+    return float("nan")
+
+
+def stats(values):
+    m = statistics.fmean(values)
+    sd = statistics.stdev(values) if len(values) > 1 else 0.0
+    return m, sd
+
+
+# ---- SVG ----------------------------------------------------------------------------------------------
+
+COLOURS = ["#1b3a8c", "#d62728", "#2ca02c", "#ff7f0e", "#9467bd", "#8c564b", "#17becf"]
+
+
+def svg_plot(path, title, xlabel, ylabel, series, xscale=100.0, marks=()):
+    """series: (label, colour, x, y_mean, y_low, y_high or None, dash). x scaled by xscale (strain to %)."""
+    w, h, left, right, top, bottom = 720, 440, 70, 190, 40, 50
+    xs = [v * xscale for s in series for v in s[2]]
+    ys = [v for s in series for v in (s[3] + (s[4] or []) + (s[5] or []))]
+    x0, x1 = min(xs), max(xs)
+    y0, y1 = min(0.0, min(ys)), max(ys) * 1.05 or 1.0
+    sx = lambda v: left + (v * xscale - x0) / (x1 - x0 or 1) * (w - left - right)
+    sy = lambda v: h - bottom - (v - y0) / (y1 - y0 or 1) * (h - top - bottom)
+    out = [f'<svg xmlns="http://www.w3.org/2000/svg" width="{w}" height="{h}" font-family="sans-serif" '
+           f'font-size="12"><rect width="{w}" height="{h}" fill="white"/>',
+           f'<text x="{w / 2 - 100}" y="22" font-size="14">{title}</text>',
+           f'<line x1="{left}" y1="{h - bottom}" x2="{w - right}" y2="{h - bottom}" stroke="black"/>',
+           f'<line x1="{left}" y1="{top}" x2="{left}" y2="{h - bottom}" stroke="black"/>',
+           f'<text x="{(left + w - right) / 2 - 40}" y="{h - 12}">{xlabel}</text>',
+           f'<text x="14" y="{(top + h - bottom) / 2}" transform="rotate(-90 14 {(top + h - bottom) / 2})">'
+           f'{ylabel}</text>']
+    for k in range(6):
+        xv, yv = x0 + k * (x1 - x0) / 5, y0 + k * (y1 - y0) / 5
+        px, py = left + k * (w - left - right) / 5, sy(yv)
+        out.append(f'<text x="{px - 10}" y="{h - bottom + 16}">{xv:.3g}</text>')
+        out.append(f'<text x="{left - 50}" y="{py + 4}">{yv:.3g}</text>')
+        out.append(f'<line x1="{left}" y1="{py}" x2="{w - right}" y2="{py}" stroke="#eeeeee"/>')
+    for k, (label, colour, x, y, lo, hi, dash) in enumerate(series):
+        dashing = f' stroke-dasharray="{dash}"' if dash else ""
+        if lo and hi:
+            pts = [f"{sx(a):.1f},{sy(b):.1f}" for a, b in zip(x, hi)]
+            pts += [f"{sx(a):.1f},{sy(b):.1f}" for a, b in reversed(list(zip(x, lo)))]
+            out.append(f'<polygon points="{" ".join(pts)}" fill="{colour}" fill-opacity="0.2" stroke="none"/>')
+        pts = " ".join(f"{sx(a):.1f},{sy(b):.1f}" for a, b in zip(x, y))
+        out.append(f'<polyline points="{pts}" fill="none" stroke="{colour}" stroke-width="1.5"'
+                   f'{dashing}/>')
+        out.append(f'<line x1="{w - right + 10}" y1="{top + 16 * k + 6}" x2="{w - right + 30}" '
+                   f'y2="{top + 16 * k + 6}" stroke="{colour}" stroke-width="2"'
+                   f'{dashing}/>')
+        out.append(f'<text x="{w - right + 34}" y="{top + 16 * k + 10}">{label}</text>')
+    for xv, label in marks:
+        out.append(f'<line x1="{sx(xv):.1f}" y1="{top}" x2="{sx(xv):.1f}" y2="{h - bottom}" stroke="#888888" '
+                   f'stroke-dasharray="3,3"/><text x="{sx(xv) + 3:.1f}" y="{top + 12}" fill="#555555">{label}</text>')
+    out.append("</svg>\n")
+    with open(path, "w") as f:
+        f.write("\n".join(out))
+
+
+def band(runs, column):
+    """Mean and range over the seeds of a column, on the first run's strains (interpolated)."""
+    x = runs[0]["table"]["axial_strain"]
+    values = [[at_strain(r, column, s) for r in runs] for s in x]
+    return x, [statistics.fmean(v) for v in values], [min(v) for v in values], [max(v) for v in values]
+
+
+def group_plot(path, title, ylabel, groups, column, marks=()):
+    series = []
+    for k, (label, runs) in enumerate(groups):
+        x, m, lo, hi = band(runs, column)
+        series.append((label, COLOURS[k], x, m, lo, hi, ""))
+    svg_plot(path, title, "axial strain (%)", ylabel, series, marks=marks)
+
+
+ENERGIES = [("e_boundary", "E_w boundary"), ("e_strain", "E_s strain"), ("e_friction", "E_f friction"),
+            ("e_rolling", "E_r rolling"), ("e_bond_eq18", "E_b Eq. 18")]
+
+
+def energy_plot(path, title, groups):
+    series = []
+    dashes = ["", "6,4", "2,2"]
+    for g, (label, runs) in enumerate(groups):
+        for k, (column, name) in enumerate(ENERGIES):
+            x, m, _, _ = band(runs, column)
+            series.append((f"{name}, {label}", COLOURS[k], x, m, None, None, dashes[g % 3]))
+    svg_plot(path, title, "axial strain (%)", "energy (J, 1 m thickness)", series)
+
+
+# ---- Eq. 12 as the laws receive it (the library's Eq12Strength, and the example's held form) ------------
+
+A = (10410.0, -3062658.0, 154887270.0)
+B = (1.0, -308.0, 19620.0, -249375.0)
+
+
+def eq12_raw(e):
+    x = e * e
+    return (A[0] + x * (A[1] + x * A[2])) / (B[0] + x * (B[1] + x * (B[2] + x * B[3])))
+
+
+def eq12_cancelled(e):
+    den = lambda x: B[0] + x * (B[1] + x * (B[2] + x * B[3]))
+    lo, hi = 0.02, 0.09
+    for _ in range(200):
+        mid = 0.5 * (lo + hi)
+        if (den(mid) > 0) == (den(lo) > 0):
+            lo = mid
+        else:
+            hi = mid
+    y3 = 0.5 * (lo + hi)
+    return -A[2] / (B[3] * y3) / (1 - e * e / y3)
+
+
+def eq12_printed(e):
+    return min(max(eq12_raw(min(abs(e), 0.15)), 0.0), 2 * A[0])
+
+
+def eq12_held(e):
+    e = min(abs(e), 0.15)
+    return A[0] if abs(eq12_raw(e) / eq12_cancelled(e) - 1) > 0.1 else eq12_printed(e)
+
+
+# ---- the table ------------------------------------------------------------------------------------------
+
+
+def verdict_value(ours, paper):
+    return "within 10 %" if abs(ours / paper - 1) <= 0.10 else "wrong"
+
+
+def verdict_trend(sign_ours, sign_paper):
+    return "trend right" if sign_ours == sign_paper else "wrong"
+
+
+def sign(v, tolerance=0.0):
+    return 0 if abs(v) <= tolerance else (1 if v > 0 else -1)
+
+
+def fmt(m, sd, digits=3):
+    return f"{m:.{digits}g} ± {sd:.2g}"
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("biaxial")
+    ap.add_argument("out")
+    ap.add_argument("docs")
+    ap.add_argument("--jobs", type=int, default=os.cpu_count() or 1)
+    ap.add_argument("--seeds", type=int, default=3)
+    ap.add_argument("--args", default="", help="more biaxial arguments for every run (e.g. --quick, a smoke test)")
+    o = ap.parse_args()
+    if o.seeds < 3:
+        sys.exit("reproduce.py: --seeds must be at least 3 (a spread needs them)")
+    inertial = default_inertial_number(o.biaxial)
+    runs = study_runs(o.seeds)
+    runs = {k: [a if a != "HALF" else f"{inertial / 2:g}" for a in v] + o.args.split() for k, v in runs.items()}
+    os.makedirs(o.out, exist_ok=True)
+    start = time.time()
+    order = sorted(runs, key=lambda k: ("strain-end" in " ".join(runs[k]), "halfrate" not in k))  # long ones first
+    seconds = {}
+    with futures.ThreadPoolExecutor(max_workers=o.jobs) as pool:
+        jobs = [pool.submit(run_one, o.biaxial, o.out, k, runs[k]) for k in order]
+        for j in futures.as_completed(jobs):
+            name, took = j.result()
+            seconds[name] = took
+            print(f"reproduce.py: {name} {'ran in %.0f s' % took if took else 'already there'}", file=sys.stderr)
+    wall = time.time() - start
+    data = {k: load(o.out, k) for k in runs}
+    write_docs(o, data, wall, seconds, inertial)
+
+
+def write_docs(o, data, wall, seconds, inertial):
+    img = os.path.join(o.docs, "img", "reproduction")
+    os.makedirs(img, exist_ok=True)
+    seeds = range(1, o.seeds + 1)
+    group = lambda prefix: [data[f"{prefix}_s{s}"] for s in seeds]
+    base, linear = group("base"), group("linear")
+    eta = {"1": base, "1.3": group("eta1.3"), "1.5": group("eta1.5")}
+    mu = {"0.1": group("mu0.1"), "0.3": base, "0.5": group("mu0.5")}
+    m = lambda runs, f: stats([f(r) for r in runs])
+
+    # Figures.
+    group_plot(os.path.join(img, "fig12_stress_strain.svg"), "Fig. 12: linear and nonlinear models",
+               "deviatoric stress (MPa)", [("nonlinear (Eq. 12)", base), ("linear (10 kN)", linear)],
+               "deviatoric_stress_mpa")
+    xs = [k * 0.0001 for k in range(1501)]
+    svg_plot(os.path.join(img, "fig13_bond_strength.svg"), "Fig. 13: R_nb against axial strain", "axial strain (%)",
+             "R_nb (N)", [("printed, clamped (default)", COLOURS[0], xs, [eq12_printed(x) for x in xs], None, None, ""),
+                          ("cancelled", COLOURS[1], xs, [eq12_cancelled(x) for x in xs], None, None, "6,4"),
+                          ("held across the poles", COLOURS[2], xs, [eq12_held(x) for x in xs], None, None, "2,2")],
+             marks=[(m(base, peak_strain)[0], "mean peak")])
+    ys = m(base, yield_strain)[0]
+    group_plot(os.path.join(img, "fig16_microcracks.svg"), "Fig. 16: microcracks against strain",
+               "number of microcracks", [("nonlinear", base), ("linear", linear)], "microcracks",
+               marks=[(ys, "yield (1 % of bonds)")])
+    group_plot(os.path.join(img, "fig17_eta.svg"), "Fig. 17: stress-strain against eta = K_n/K_s",
+               "deviatoric stress (MPa)", [(f"eta = {k}", v) for k, v in eta.items()], "deviatoric_stress_mpa")
+    group_plot(os.path.join(img, "fig18_mu.svg"), "Fig. 18: stress-strain against mu", "deviatoric stress (MPa)",
+               [(f"mu = {k}", v) for k, v in mu.items()], "deviatoric_stress_mpa")
+    energy_plot(os.path.join(img, "fig19_energy_eta.svg"), "Fig. 19: energies against eta (mean of seeds)",
+                [(f"eta {k}", v) for k, v in eta.items()])
+    energy_plot(os.path.join(img, "fig20_energy_mu.svg"), "Fig. 20: energies against mu (mean of seeds)",
+                [(f"mu {k}", v) for k, v in mu.items()])
+    for kind in ("force_chains", "microcracks"):
+        for p in ("01", "04", "09", "15"):
+            shutil.copy(os.path.join(data["base_s1"]["folder"], f"{kind}_{p}.svg"),
+                        os.path.join(img, f"fig14_15_{kind}_{p}.svg"))
+
+    # Numbers.
+    cracks = lambda p: lambda r: r["summary"]["microcracks_at_strain_percent"][p]
+    rows = []
+
+    def value_row(what, paper, runs, f, unit, cause=""):
+        mean, sd = m(runs, f)
+        v = verdict_value(mean, paper)
+        rows.append((what, f"{paper:g} {unit}", f"{fmt(mean, sd)} {unit}", v, cause if v == "wrong" else ""))
+
+    def trend_row(what, paper_text, paper_sign, low, high, f, tolerance, cause=""):
+        a, b = m(low, f)[0], m(high, f)[0]
+        change = b / a - 1 if a else float("nan")
+        v = verdict_trend(sign(change, tolerance), paper_sign)
+        rows.append((what, paper_text, f"{change * 100:+.1f} %", v, cause if v == "wrong" else ""))
+
+    dense = ("the sample: all contacts bonded in a dense packing (coordination %.2f) of %d disks; the peak "
+             "scales with the bonds per unit length, and the paper gives neither its disk count nor its density" %
+             (m(base, lambda r: r["summary"]["coordination_number"])[0], base[0]["summary"]["particles"]))
+    value_row("peak deviatoric stress, eta 1, mu 0.3 (Fig. 17)", 6.7, base, peak, "MPa", dense)
+    value_row("peak deviatoric stress, eta 1.5 (Fig. 17)", 8.5, eta["1.5"], peak, "MPa", dense)
+    value_row("peak deviatoric stress, mu 0.1 (Fig. 18)", 6.2, mu["0.1"], peak, "MPa", dense)
+    value_row("peak deviatoric stress, mu 0.5 (Fig. 18)", 6.9, mu["0.5"], peak, "MPa", dense)
+    trend_row("peak against eta, 1 to 1.5", "+27 %", 1, base, eta["1.5"], peak, 0.02,
+              "K_s held: a larger K_n stiffens the normal springs, but the peak is set by bond strengths")
+    trend_row("peak against mu, 0.1 to 0.5", "+11 %", 1, mu["0.1"], mu["0.5"], peak, 0.02,
+              "friction acts only on contacts whose bond broke; before the peak nearly all are bonded")
+    trend_row("sample stiffness against eta, 1 to 1.5 (modulus at 0.5 %)", "rises", 1, base, eta["1.5"], modulus,
+              0.02)
+    trend_row("residual stress against eta, 1 to 1.5", "little change", 0, base, eta["1.5"], residual, 0.10)
+    trend_row("initial modulus against mu, 0.1 to 0.5", "not significantly affected", 0, mu["0.1"], mu["0.5"],
+              modulus, 0.05)
+    soft = all(residual(r) < peak(r) for g in (base, linear, *eta.values(), *mu.values()) for r in g)
+    rows.append(("every sample softens after its peak (Figs. 17-18)", "yes", "yes" if soft else "no",
+                 "trend right" if soft else "wrong", ""))
+    trend_row("residual stress, linear to nonlinear (Fig. 12)", "nonlinear above linear", 1, linear, base, residual,
+              0.02, "Eq. 12 as printed drops R_nb to 0 across its first pole window at 6.6 % strain, and most bonds "
+              "break at once there (see the Eq. 12 forms below)")
+    value_row("microcracks at 4 % (Fig. 16)", 232, base, cracks("04"), "",
+              "the peak comes at %.1f %% here: 4 %% is past it, where the cracks multiply" %
+              (100 * m(base, peak_strain)[0]))
+    value_row("microcracks at 9 % (Fig. 16)", 1405, base, cracks("09"), "",
+              "most bonds break when R_nb falls to 0 at 6.6 % strain (Eq. 12 as printed)")
+    value_row("microcracks at 15 % (Fig. 16)", 1940, base, cracks("15"), "",
+              "most bonds break when R_nb falls to 0 at 6.6 % strain (Eq. 12 as printed)")
+    c4, c9 = m(base, cracks("04"))[0], m(base, cracks("09"))[0]
+    growth = c9 / c4 - 1 if c4 else float("nan")
+    rows.append(("microcracks, growth from 4 to 9 %", "+505 %", f"{growth * 100:+.0f} %",
+                 verdict_value(growth, 5.05), "" if abs(growth / 5.05 - 1) <= 0.1 else
+                 "the count at 4 % is already past the peak's burst"))
+    eq18 = final("e_bond_eq18")
+    value_row("bond energy E_b (Eq. 18) at 15 %, eta 1 (Fig. 19)", 4522, base, eq18, "J",
+              "the paper's value exceeds the boundary work this sample can take (docs/paper.md)")
+    value_row("bond energy E_b (Eq. 18) at 15 %, eta 1.5 (Fig. 19)", 6311, eta["1.5"], eq18, "J",
+              "the paper's value exceeds the boundary work this sample can take (docs/paper.md)")
+    value_row("bond energy E_b (Eq. 18) at 15 %, mu 0.1 (Fig. 20)", 2333, mu["0.1"], eq18, "J",
+              "E_b by Eq. 18 counts the work the walls did that no spring holds: it follows the peak stress")
+    value_row("bond energy E_b (Eq. 18) at 15 %, mu 0.5 (Fig. 20)", 2839, mu["0.5"], eq18, "J",
+              "E_b by Eq. 18 counts the work the walls did that no spring holds: it follows the peak stress")
+    trend_row("bond energy against eta, 1 to 1.5", "+40 %", 1, base, eta["1.5"], eq18, 0.02)
+    trend_row("bond energy against mu, 0.1 to 0.5", "+22 %", 1, mu["0.1"], mu["0.5"], eq18, 0.02)
+    for column, name in (("e_boundary", "boundary"), ("e_friction", "frictional"), ("e_rolling", "rolling")):
+        trend_row(f"{name} energy against eta, 1 to 1.5", "rises", 1, base, eta["1.5"], final(column), 0.02)
+    trend_row("boundary energy against mu, 0.1 to 0.5", "rises", 1, mu["0.1"], mu["0.5"], final("e_boundary"), 0.02)
+    trend_row("frictional energy against mu, 0.3 to 0.5", "hardly changes", 0, base, mu["0.5"], final("e_friction"),
+              0.10)
+    ratio = m(base, lambda r: r["table"]["e_rolling"][-1] / r["table"]["e_friction"][-1])[0]
+    rows.append(("rolling energy beside frictional, at 15 %", "low", f"{ratio:.2f} of it",
+                 "trend right" if ratio < 0.5 else "wrong", "" if ratio < 0.5 else "rolling slides more here"))
+    kin = m(base, lambda r: max(r["table"]["e_kinetic"]) / r["table"]["e_boundary"][-1])[0]
+    rows.append(("kinetic energy", "negligible", f"at most {kin:.1e} of E_w", "trend right" if kin < 1e-2 else "wrong",
+                 ""))
+
+    # The rate check and the conventions.
+    b1, half = data["base_s1"], data["halfrate_s1"]
+    rate_peak = peak(half) / peak(b1) - 1
+    rate_cracks = cracks("04")(half) / cracks("04")(b1) - 1
+    conventions = [("default (contact stiffness, K_s held, 6000 disks, Eq. 12 printed)", b1),
+                   ("`--stiffness particle` (Table 3's k per particle: K = k/2)", data["particle_stiffness_s1"]),
+                   ("`--eta 1.5 --eta-holds kn` (K_n held, K_s = K_n/1.5)", data["eta1.5_holds_kn_s1"]),
+                   ("`--eta 1.5` (K_s held, the default)", data["eta1.5_s1"]),
+                   ("`--particles auto` (from the grading at d_max = 1 mm)", data["particles_auto_s1"]),
+                   ("`--eq12 cancelled`", data["eq12_cancelled_s1"]),
+                   ("`--eq12 held`", data["eq12_held_s1"])]
+
+    lines = []
+    add = lines.append
+    add("# Reproduction of the paper's biaxial studies")
+    add("")
+    add("<!-- Generated by examples/reproduction/run.sh from its runs; edit the script, not this page. -->")
+    add("")
+    add("An et al. (2018) calibrate the bonded model on one frozen-sand specimen and then vary eta = K_n/K_s and mu. "
+        "This page puts every number and trend the paper states beside what the biaxial example gives "
+        f"(`examples/biaxial`, its defaults unless a row says otherwise), on {o.seeds} seeds each: mean ± standard "
+        "deviation over the seeds; the bands of the figures are the range over the seeds. The paper's numbers and "
+        "their inconsistencies are in [paper.md](paper.md#5-the-biaxial-test-of-section-24-and-the-papers-numbers).")
+    add("")
+    add(f"One command regenerates this page, its figures and the runs behind them: `./examples/reproduction/run.sh` "
+        f"({len(data)} runs, {o.jobs} at a time; this time {wall / 60:.1f} min of wall time, the runs "
+        f"{sum(seconds.values()) / 60:.1f} min together; a run already in `out/reproduction/` with the same "
+        "arguments is reused).")
+    add("")
+    add("Verdicts: *within 10 %* for a number; *trend right* when the sign of a change is the paper's (a change "
+        "below the row's tolerance counts as none); *wrong* otherwise, with the measured cause.")
+    add("")
+    add("| what the paper states | paper | ours | verdict | cause where wrong |")
+    add("|---|---|---|---|---|")
+    for r in rows:
+        add("| " + " | ".join(r) + " |")
+    add("")
+    add("## The sample and the rate")
+    add("")
+    s = b1["summary"]
+    add(f"Seed 1, default run: {s['particles_generated']} disks generated, {s['floating']} floating after the first "
+        f"confinement, {s['floating_grown']} grown (largest growth {s['floating_growth_max']:.2f} of the radius), "
+        f"{s['floating_removed']} removed; {s['particles']} disks, {s['contacts_bonded_initial']} bonds, porosity "
+        f"{s['porosity']:.3f}, coordination {s['coordination_number']:.2f}; every wall within "
+        f"{s['confinement_stress_error']:.1e} of 0.2 MPa over the last window, unbalanced-force ratio "
+        f"{s['confinement_unbalanced_ratio']:.1e}.")
+    add("")
+    add(f"Rate: the default inertial number {inertial:g} against half of it, seed 1: peak {peak(b1):.3f} against "
+        f"{peak(half):.3f} MPa ({rate_peak * 100:+.1f} %; the issue's bound 2 %), microcracks at 4 % "
+        f"{cracks('04')(b1)} against {cracks('04')(half)} ({rate_cracks * 100:+.1f} %; bound 5 %), largest inertial "
+        f"number over the run {s['inertial_number_max']:.2g}.")
+    add("")
+    add("## The conventions the paper leaves open (seed 1)")
+    add("")
+    add("| convention | peak (MPa) | strain at peak (%) | microcracks at 4 % | at 9 % | at 15 % |")
+    add("|---|---|---|---|---|---|")
+    for name, r in conventions:
+        c = r["summary"]["microcracks_at_strain_percent"]
+        add(f"| {name} | {peak(r):.2f} | {100 * peak_strain(r):.2f} | {c.get('04', '-')} | {c.get('09', '-')} | "
+            f"{c.get('15', '-')} |")
+    add("")
+    add("## Figures")
+    add("")
+    for name, caption in (("fig12_stress_strain", "Fig. 12: the linear and nonlinear models"),
+                          ("fig13_bond_strength", "Fig. 13: R_nb as the laws receive it"),
+                          ("fig16_microcracks", "Fig. 16: microcracks against strain, with the yield point"),
+                          ("fig17_eta", "Fig. 17: eta"), ("fig18_mu", "Fig. 18: mu"),
+                          ("fig19_energy_eta", "Fig. 19: energies against eta"),
+                          ("fig20_energy_mu", "Fig. 20: energies against mu")):
+        add(f"![{caption}](img/reproduction/{name}.svg)")
+        add("")
+    add("Figs. 14-15, seed 1: force chains and microcracks at 1, 4, 9 and 15 %:")
+    add("")
+    for p in ("01", "04", "09", "15"):
+        add(f"![force chains at {int(p)} %](img/reproduction/fig14_15_force_chains_{p}.svg) "
+            f"![microcracks at {int(p)} %](img/reproduction/fig14_15_microcracks_{p}.svg)")
+    add("")
+    with open(os.path.join(o.docs, "reproduction.md"), "w") as f:
+        f.write("\n".join(lines))
+
+
+if __name__ == "__main__":
+    main()
