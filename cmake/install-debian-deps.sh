@@ -3,14 +3,23 @@
 #   cmake/install-debian-deps.sh           everything: the tests, benchmarks and examples, and the LAMMPS host
 #                                          (examples/lammps/install-deps.sh)
 #   cmake/install-debian-deps.sh examples  only what ./examples/run.sh needs
+#   cmake/install-debian-deps.sh reproduction  what ./examples/reproduction/run.sh needs (the examples' and python3)
 set -euo pipefail
 packages=(cmake ninja-build g++ libeigen3-dev)
-[[ ${1:-} == examples ]] || packages+=(clang libclang-rt-14-dev catch2 libbenchmark-dev python3)
+case ${1:-} in
+  examples) ;;
+  reproduction) packages+=(python3) ;;
+  "") packages+=(clang libclang-rt-14-dev catch2 libbenchmark-dev python3) ;;
+  *)
+    echo "install-debian-deps.sh: unknown mode '$1' (none, examples or reproduction)" >&2
+    exit 2
+    ;;
+esac
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
-[[ ${1:-} == examples ]] || "$(dirname "$0")/../examples/lammps/install-deps.sh"
+[[ -n ${1:-} ]] || "$(dirname "$0")/../examples/lammps/install-deps.sh"
 ((${#missing[@]} == 0)) && exit 0
 if [[ $(id -u) -eq 0 ]]; then
   echo "installing: ${missing[*]}" >&2
