@@ -4,11 +4,8 @@
 # passed on to `biaxial` (e.g. --quick for a small sample, --help for the options).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
-"$root/cmake/install-debian-deps.sh" examples
+"$root/cmake/build-examples.sh" examples contact_path biaxial
 build="$root/build/examples"
-cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release \
-  -DMICROCONTACT_BUILD_TESTS=OFF -DMICROCONTACT_BUILD_BENCH=OFF >/dev/null
-cmake --build "$build" -j "$(nproc)" --target contact_path biaxial
 out="$root/out/biaxial"
 mkdir -p "$out"
 echo "== one bonded contact along examples/contact_path/paths/demo.csv (first rows of $out/contact_path_demo.csv):"

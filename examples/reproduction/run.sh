@@ -4,11 +4,8 @@
 # with the same arguments are reused). Arguments go to reproduce.py (e.g. --seeds 5, --jobs 4).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
-"$root/cmake/install-debian-deps.sh" reproduction
+"$root/cmake/build-examples.sh" reproduction biaxial
 build="$root/build/examples"
-cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release \
-  -DMICROCONTACT_BUILD_TESTS=OFF -DMICROCONTACT_BUILD_BENCH=OFF >/dev/null
-cmake --build "$build" -j "$(nproc)" --target biaxial
 python3 "$root/examples/reproduction/reproduce.py" "$build/examples/biaxial/biaxial" "$root/out/reproduction" \
   "$root/docs" "$@"
 echo "written: $root/docs/reproduction.md and $root/docs/img/reproduction/"
