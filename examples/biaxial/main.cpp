@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "dem2d/world.hpp"
+#include "lammps_export.hpp"
 #include "microcontact/bond_strength.hpp"
 #include "microcontact/contact_law.hpp"
 #include "options.hpp"
@@ -180,6 +181,7 @@ int run(const Options& o) {
   const double shearing_dt = prep.dt * (o.dt_fraction / o.preparation_dt_fraction());
   if (o.prepare_dt_fraction > 0) world.settings().time_step = T(shearing_dt);
   const double initial_energy = world.energy().strain + world.energy().kinetic;
+  const LammpsSample sample = o.export_lammps.empty() ? LammpsSample{} : LammpsSample::of(world);
 
   const auto eq12 = o.eq12 == Eq12Form::cancelled ? mc::Eq12Strength<T>::cancelled() : mc::Eq12Strength<T>();
   const mc::ConstantStrength<T> constant{T(linear_bond_strength)};
@@ -195,6 +197,14 @@ int run(const Options& o) {
     write_microcracks(s, o.out + "/microcracks_" + tag + ".svg");
   }
   write_plots(sh, initial_energy, o.out);
+  if (!o.export_lammps.empty()) {
+    const auto& servo = world.walls()[left].servo;
+    write_lammps_sample(o.export_lammps, sample,
+                        {double(p.kn), double(p.ks), double(p.mu), double(p.shear_strength), double(p.width),
+                         double(wall_parameters.kn), shearing_dt, sh.platen_speed, sh.strain_rate,
+                         double(servo.target_stress), double(servo.max_speed), double(servo.relaxation),
+                         o.local_damping, o.strain_end, nonlinear, linear_bond_strength});
+  }
 
   std::size_t peak = 0;
   for (std::size_t i = 0; i < sh.rows.size(); ++i)

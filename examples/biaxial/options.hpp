@@ -45,8 +45,9 @@ struct Options {
   double inertial_number = 1e-3;      ///< I reached if the mean stress fell to half the confinement: sets the rate
   double local_damping = 0.7;         ///< Cundall's local damping coefficient
   double confining_mpa = 0.2;
-  double porosity = 0.16;  ///< porosity the nominal disk sizes are scaled to (2D)
-  bool force = false;      ///< --force: accept a time-step fraction beyond stable_dt_fraction
+  double porosity = 0.16;     ///< porosity the nominal disk sizes are scaled to (2D)
+  bool force = false;         ///< --force: accept a time-step fraction beyond stable_dt_fraction
+  std::string export_lammps;  ///< --export-lammps DIR: the prepared sample for LAMMPS (lammps_export.hpp); "" = none
   bool help = false;
 
   double preparation_dt_fraction() const { return prepare_dt_fraction > 0 ? prepare_dt_fraction : dt_fraction; }
@@ -64,6 +65,7 @@ inline std::string usage_text() {
          "               [--scalar double|float] [--ledger on|off] [--dt-fraction X] [--width B | --beta X]\n"
          "               [--prepare-dt-fraction X] [--eq12 printed|cancelled]\n"
          "               [--inertial-number X] [--damping X] [--confining MPA] [--porosity X] [--force]\n"
+         "               [--export-lammps DIR]\n"
          "The paper's biaxial test (An et al. 2018, section 2.4); see docs/biaxial.md.\n";
 }
 
@@ -173,11 +175,17 @@ inline Options parse_options(int argc, const char* const* argv) {
       o.confining_mpa = number("> 0 (MPa)", [](double v) { return v > 0; });
     } else if (option == "--porosity") {
       o.porosity = number("in [0.1, 0.5]", [](double v) { return v >= 0.1 && v <= 0.5; });
+    } else if (option == "--export-lammps") {
+      o.export_lammps = value();
+      detail::require(!o.export_lammps.empty(), option, o.export_lammps, "a directory name");
     } else {
       throw usage_error("unknown option '" + option + "'");
     }
   }
   if (o.quick && !particles_given) o.particles = 1000;
+  if (!o.export_lammps.empty() && o.eq12 == Eq12Form::cancelled)
+    throw usage_error(
+        "option --export-lammps: pair_style microcontact has Eq. 12 as printed only, not --eq12 cancelled");
   for (const auto& [option, fraction] :
        {std::pair{"--dt-fraction", o.dt_fraction}, std::pair{"--prepare-dt-fraction", o.prepare_dt_fraction}})
     if (fraction > stable_dt_fraction && !o.force)

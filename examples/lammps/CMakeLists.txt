@@ -16,6 +16,6 @@ if(NOT lammps_fmt)
 endif()
 
 add_executable(lmp_microcontact lmp_microcontact.cpp pair_microcontact.cpp fix_microcontact_history.cpp
-                                compute_microcontact.cpp)
+                                compute_microcontact.cpp fix_microcontact_wall.cpp fix_microcontact_damping.cpp)
 target_include_directories(lmp_microcontact SYSTEM PRIVATE ${lammps_fmt})
 target_link_libraries(lmp_microcontact PRIVATE microcontact::microcontact microcontact_strict LAMMPS::lammps)

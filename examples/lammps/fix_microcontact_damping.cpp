@@ -1,0 +1,71 @@
+#include "fix_microcontact_damping.h"
+
+#include <mpi.h>
+
+#include <cmath>
+#include <cstring>
+#include <string>
+
+#include "atom.h"
+#include "domain.h"
+#include "error.h"
+#include "modify.h"
+#include "update.h"
+
+namespace LAMMPS_NS {
+
+FixMicrocontactDamping::FixMicrocontactDamping(LAMMPS* lmp, int narg, char** arg) : Fix(lmp, narg, arg) {
+  if (narg != 4) error->all(FLERR, "Illegal fix microcontact/damping command: fix ID group microcontact/damping ALPHA");
+  alpha_ = utils::numeric(FLERR, arg[3], false, lmp);
+  if (!(alpha_ >= 0.0 && alpha_ < 1.0)) error->all(FLERR, "fix microcontact/damping: ALPHA must be in [0, 1)");
+  scalar_flag = 1;
+  global_freq = 1;
+  extscalar = 0;  // already summed over processes
+}
+
+int FixMicrocontactDamping::setmask() { return FixConst::POST_FORCE; }
+
+void FixMicrocontactDamping::init() {
+  if (!atom->radius_flag || !atom->rmass_flag || !atom->omega_flag || !atom->torque_flag)
+    error->all(FLERR, "fix microcontact/damping requires atom_style sphere");
+  if (domain->dimension != 2) error->all(FLERR, "fix microcontact/damping is for 2D disks (dimension 2)");
+  const int me = modify->find_fix(id);
+  for (int k = me + 1; k < modify->nfix; ++k)
+    if ((modify->fmask[k] & FixConst::POST_FORCE) && std::strcmp(modify->fix[k]->style, "enforce2d") != 0)
+      error->all(FLERR, std::string("fix microcontact/damping must come after every fix that adds forces (") +
+                            modify->fix[k]->id + " is defined later)");
+}
+
+void FixMicrocontactDamping::post_force(int) {
+  // The velocity LAMMPS has here is v(t - dt/2) of the leapfrog (after the first half-kick and the move), the one
+  // dem2d damps with; the work is tallied at the full-step velocity of the kick, v(t - dt/2) + dt/2 (F - D) / m.
+  const auto sign = [](double v) { return double((v > 0.0) - (v < 0.0)); };
+  const double dt = update->dt;
+  double** v = atom->v;
+  double** omega = atom->omega;
+  double** f = atom->f;
+  double** torque = atom->torque;
+  const double* radius = atom->radius;
+  const double* rmass = atom->rmass;
+  const int* mask = atom->mask;
+  for (int i = 0; i < atom->nlocal; ++i) {
+    if (!(mask[i] & groupbit)) continue;
+    const double inertia = 0.5 * rmass[i] * radius[i] * radius[i];  // a disk (fix nve/sphere disc)
+    double* load[3] = {&f[i][0], &f[i][1], &torque[i][2]};
+    const double speed[3] = {v[i][0], v[i][1], omega[i][2]};
+    const double inverse[3] = {1.0 / rmass[i], 1.0 / rmass[i], 1.0 / inertia};
+    for (int k = 0; k < 3; ++k) {
+      const double d = alpha_ * std::abs(*load[k]) * sign(speed[k]);
+      *load[k] -= d;
+      work_ += d * (speed[k] + 0.5 * dt * *load[k] * inverse[k]) * dt;
+    }
+  }
+}
+
+double FixMicrocontactDamping::compute_scalar() {
+  double all = 0.0;
+  MPI_Allreduce(&work_, &all, 1, MPI_DOUBLE, MPI_SUM, world);
+  return all;
+}
+
+}  // namespace LAMMPS_NS
