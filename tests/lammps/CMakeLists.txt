@@ -1,4 +1,15 @@
 # pair_style microcontact in LAMMPS (docs/lammps.md), CTest label "lammps". The packing comes from bench/lammps.
+
+# The biaxial test in LAMMPS against examples/biaxial (examples/lammps/in.biaxial.lmp).
+if(TARGET biaxial)
+  add_test(NAME lammps_biaxial_agreement
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/biaxial_agreement.sh $<TARGET_FILE:lmp_microcontact>
+                   $<TARGET_FILE:biaxial> ${CMAKE_CURRENT_BINARY_DIR}/biaxial_agreement)
+  set_tests_properties(lammps_biaxial_agreement PROPERTIES LABELS lammps PROCESSORS 2)
+else()
+  message(STATUS "tests/lammps: no examples/biaxial target, lammps_biaxial_agreement left out")
+endif()
+
 if(NOT TARGET lammps_packing)
   message(WARNING "tests/lammps needs bench/lammps (MICROCONTACT_BUILD_BENCH=ON): its tests are left out")
   return()
@@ -21,3 +32,4 @@ add_test(NAME lammps_bonded_pair
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bonded_pair.sh $<TARGET_FILE:lmp_microcontact>
                  $<TARGET_FILE:lammps_bonded_pair> ${CMAKE_CURRENT_BINARY_DIR}/bonded_pair)
 set_tests_properties(lammps_bonded_pair PROPERTIES LABELS lammps)
+

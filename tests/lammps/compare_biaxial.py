@@ -1,0 +1,73 @@
+#!/usr/bin/env python3
+"""compare_biaxial.py LAMMPS_CSV REF_CSV [REF_CSV ...]: the stress-strain curve of in.biaxial.lmp against those of
+examples/biaxial (the first on the same sample, the others on other seeds), stress_strain.csv columns; exit status 1
+when a check fails (docs/lammps.md, "What is tested").
+
+- Spread: at each strain of STRAINS and at the peak, the LAMMPS deviatoric stress lies within mean +- K s of the
+  references (s their sample standard deviation).
+- Same sample: up to the first bond break (in either run) the LAMMPS curve follows the first reference within
+  SAME_SAMPLE times its largest stress there, and the two peaks agree within PEAK."""
+import bisect
+import csv
+import statistics
+import sys
+
+STRAINS = [0.005, 0.01, 0.02, 0.03, 0.05, 0.1, 0.14]
+K = 3.0  # see docs/lammps.md: seed 1's own curve lies within 1.15 s of the mean (3 runs), K leaves room beyond it
+SAME_SAMPLE = 0.01  # measured 1.3e-3
+PEAK = 0.03  # measured 0.9 %
+
+
+def load(path):
+    rows = [{k: float(v) for k, v in r.items()} for r in csv.DictReader(open(path))]
+    if len(rows) < 2:
+        sys.exit(f"{path}: fewer than two rows")
+    return rows
+
+
+def at(rows, strain, key="deviatoric_stress_mpa"):
+    """The column `key` at `strain`, linear between the rows; None beyond the curve."""
+    xs = [r["axial_strain"] for r in rows]
+    if strain < xs[0] or strain > xs[-1]:
+        return None
+    i = min(max(bisect.bisect_left(xs, strain), 1), len(xs) - 1)
+    x0, x1, y0, y1 = xs[i - 1], xs[i], rows[i - 1][key], rows[i][key]
+    return y0 + (y1 - y0) * (strain - x0) / (x1 - x0)
+
+
+def peak(rows):
+    return max(r["deviatoric_stress_mpa"] for r in rows)
+
+
+lammps, refs = load(sys.argv[1]), [load(p) for p in sys.argv[2:]]
+if len(refs) < 3:
+    sys.exit("needs at least three reference curves for a spread")
+ok = True
+
+
+def check(name, value, low, high):
+    global ok
+    bad = value is None or not low <= value <= high
+    print(f"{name}: {value if value is None else round(value, 4)} in [{low:.4f}, {high:.4f}]{'  OUTSIDE' if bad else ''}")
+    ok = ok and not bad
+
+
+print(f"== spread of {len(refs)} runs of examples/biaxial, mean +- {K} s (MPa)")
+for strain in STRAINS + ["peak"]:
+    values = [peak(r) if strain == "peak" else at(r, strain) for r in refs]
+    if None in values:
+        sys.exit(f"a reference curve does not reach strain {strain}")
+    mean, s = statistics.mean(values), statistics.stdev(values)
+    check(f"strain {strain}", peak(lammps) if strain == "peak" else at(lammps, strain), mean - K * s, mean + K * s)
+
+same = refs[0]
+first_break = min(next((r["axial_strain"] for r in rows if r["microcracks"] > 0), 1.0) for rows in (lammps, same))
+pre = [r for r in lammps if 0.001 <= r["axial_strain"] < first_break - 0.001]
+if len(pre) < 3:
+    sys.exit(f"fewer than three rows before the first bond break (at strain {first_break})")
+scale = max(abs(at(same, r["axial_strain"])) for r in pre)
+worst = max(abs(r["deviatoric_stress_mpa"] - at(same, r["axial_strain"])) for r in pre)
+print(f"== same sample, {len(pre)} rows before the first bond break at strain {first_break:.4f}")
+check("largest stress difference / largest stress", worst / scale, 0.0, SAME_SAMPLE)
+check("peak difference / peak", abs(peak(lammps) - peak(same)) / peak(same), 0.0, PEAK)
+sys.exit(0 if ok else 1)
