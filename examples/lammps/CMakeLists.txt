@@ -15,7 +15,25 @@ if(NOT lammps_fmt)
   endif()
 endif()
 
-add_executable(lmp_microcontact lmp_microcontact.cpp pair_microcontact.cpp fix_microcontact_history.cpp
-                                compute_microcontact.cpp fix_microcontact_wall.cpp fix_microcontact_damping.cpp)
+# The styles (styles.h), in the driver and, where LAMMPS has the PLUGIN package, in a plugin.
+set(styles pair_microcontact.cpp fix_microcontact_history.cpp compute_microcontact.cpp fix_microcontact_wall.cpp
+           fix_microcontact_damping.cpp)
+add_executable(lmp_microcontact lmp_microcontact.cpp ${styles})
 target_include_directories(lmp_microcontact SYSTEM PRIVATE ${lammps_fmt})
 target_link_libraries(lmp_microcontact PRIVATE microcontact::microcontact microcontact_strict LAMMPS::lammps)
+
+# The plugin needs lammpsplugin.h, which a LAMMPS built with -D PKG_PLUGIN=on installs beside its other headers
+# (or name its src/ folder). Debian's LAMMPS has no PLUGIN package: then only the driver is built.
+get_target_property(lammps_includes LAMMPS::lammps INTERFACE_INCLUDE_DIRECTORIES)
+set(LAMMPS_PLUGIN_DIR "" CACHE PATH "folder holding LAMMPS's lammpsplugin.h (empty: LAMMPS's include folders)")
+find_path(lammps_plugin_header lammpsplugin.h PATHS ${LAMMPS_PLUGIN_DIR} ${lammps_includes} NO_DEFAULT_PATH)
+if(lammps_plugin_header)
+  add_library(microcontactplugin MODULE microcontact_plugin.cpp ${styles})
+  set_target_properties(microcontactplugin PROPERTIES PREFIX "")
+  target_include_directories(microcontactplugin SYSTEM PRIVATE ${lammps_fmt} ${lammps_plugin_header})
+  target_link_libraries(microcontactplugin PRIVATE microcontact::microcontact microcontact_strict LAMMPS::lammps)
+  message(STATUS "examples/lammps: the plugin microcontactplugin.so (lammpsplugin.h in ${lammps_plugin_header})")
+else()
+  message(STATUS "examples/lammps: no lammpsplugin.h in ${lammps_includes} (LAMMPS without its PLUGIN package): "
+                 "no plugin, only the driver lmp_microcontact (set LAMMPS_PLUGIN_DIR to a LAMMPS src/ folder)")
+endif()
