@@ -26,6 +26,7 @@ target_link_libraries(lmp_microcontact PRIVATE microcontact::microcontact microc
 # (or name its src/ folder). Debian's LAMMPS has no PLUGIN package: then only the driver is built.
 get_target_property(lammps_includes LAMMPS::lammps INTERFACE_INCLUDE_DIRECTORIES)
 set(LAMMPS_PLUGIN_DIR "" CACHE PATH "folder holding LAMMPS's lammpsplugin.h (empty: LAMMPS's include folders)")
+unset(lammps_plugin_header CACHE)  # searched again at each configure, as LAMMPS_PLUGIN_DIR may change
 find_path(lammps_plugin_header lammpsplugin.h PATHS ${LAMMPS_PLUGIN_DIR} ${lammps_includes} NO_DEFAULT_PATH)
 if(lammps_plugin_header)
   add_library(microcontactplugin MODULE microcontact_plugin.cpp ${styles})
