@@ -7,6 +7,7 @@
 #include <string>
 
 #include "atom.h"
+#include "comm.h"
 #include "domain.h"
 #include "error.h"
 #include "modify.h"
@@ -21,6 +22,7 @@ FixMicrocontactDamping::FixMicrocontactDamping(LAMMPS* lmp, int narg, char** arg
   scalar_flag = 1;
   global_freq = 1;
   extscalar = 0;  // already summed over processes
+  restart_global = 1;
 }
 
 int FixMicrocontactDamping::setmask() { return FixConst::POST_FORCE; }
@@ -36,9 +38,14 @@ void FixMicrocontactDamping::init() {
                             modify->fix[k]->id + " is defined later)");
 }
 
-void FixMicrocontactDamping::post_force(int) {
-  // The velocity LAMMPS has here is v(t - dt/2) of the leapfrog (after the first half-kick and the move), the one
-  // dem2d damps with; the work is tallied at the full-step velocity of the kick, v(t - dt/2) + dt/2 (F - D) / m.
+void FixMicrocontactDamping::setup(int) { damp(false); }
+
+void FixMicrocontactDamping::post_force(int) { damp(true); }
+
+void FixMicrocontactDamping::damp(bool tally) {
+  // The velocity LAMMPS has at post_force is v(t - dt/2) of the leapfrog (after the first half-kick and the move),
+  // the one dem2d damps with; the work is tallied at the full-step velocity of the kick, v(t - dt/2) + dt/2 (F - D)
+  // / m. In a setup the velocity is the full-step one and the work of the step was tallied already.
   const auto sign = [](double v) { return double((v > 0.0) - (v < 0.0)); };
   const double dt = update->dt;
   double** v = atom->v;
@@ -57,7 +64,7 @@ void FixMicrocontactDamping::post_force(int) {
     for (int k = 0; k < 3; ++k) {
       const double d = alpha_ * std::abs(*load[k]) * sign(speed[k]);
       *load[k] -= d;
-      work_ += d * (speed[k] + 0.5 * dt * *load[k] * inverse[k]) * dt;
+      if (tally) work_ += d * (speed[k] + 0.5 * dt * *load[k] * inverse[k]) * dt;
     }
   }
 }
@@ -66,6 +73,20 @@ double FixMicrocontactDamping::compute_scalar() {
   double all = 0.0;
   MPI_Allreduce(&work_, &all, 1, MPI_DOUBLE, MPI_SUM, world);
   return all;
+}
+
+void FixMicrocontactDamping::write_restart(FILE* fp) {
+  const double all = compute_scalar();
+  if (comm->me != 0) return;
+  const int bytes = int(sizeof all);
+  std::fwrite(&bytes, sizeof bytes, 1, fp);
+  std::fwrite(&all, sizeof all, 1, fp);
+}
+
+void FixMicrocontactDamping::restart(char* buf) {
+  double all = 0.0;
+  std::memcpy(&all, buf, sizeof all);
+  work_ = comm->me == 0 ? all : 0.0;  // the sum stays that of the file
 }
 
 }  // namespace LAMMPS_NS

@@ -3,6 +3,8 @@
 /// (docs/lammps.md).
 #pragma once
 
+#include <cstdio>
+
 #include "fix.h"
 
 namespace LAMMPS_NS {
@@ -13,10 +15,14 @@ class FixMicrocontactDamping : public Fix {
   FixMicrocontactDamping(LAMMPS* lmp, int narg, char** arg);
   int setmask() override;
   void init() override;
+  void setup(int vflag) override;  ///< damps the setup's forces too (the first half-kick), without a tally
   void post_force(int vflag) override;
   double compute_scalar() override;
+  void write_restart(FILE* fp) override;  ///< the work, summed, goes into restart files
+  void restart(char* buf) override;
 
  private:
+  void damp(bool tally);
   double alpha_ = 0.0;
   double work_ = 0.0;  ///< J, this process's share of the work the damping took out since the fix was defined
 };

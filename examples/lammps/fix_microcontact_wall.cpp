@@ -3,9 +3,11 @@
 #include <mpi.h>
 
 #include <algorithm>
+#include <cstring>
 #include <string>
 
 #include "atom.h"
+#include "comm.h"
 #include "domain.h"
 #include "error.h"
 #include "microcontact/microcontact.hpp"
@@ -80,6 +82,7 @@ FixMicrocontactWall::FixMicrocontactWall(LAMMPS* lmp, int narg, char** arg) : Fi
   size_vector = walls * per_wall + extra;
   global_freq = 1;
   extvector = 0;  // already summed over processes
+  restart_global = 1;
 }
 
 int FixMicrocontactWall::setmask() { return FixConst::POST_INTEGRATE | FixConst::POST_FORCE; }
@@ -184,6 +187,35 @@ void FixMicrocontactWall::advance(bool moved) {
       const double speed = std::clamp(gain * (stress(w) - wall.target), -wall.max_speed, wall.max_speed);
       wall.velocity = -inward(w) * speed;
     }
+  }
+}
+
+namespace {
+constexpr int restart_values = 4;  // per wall: position, velocity, previous force, work
+}
+
+void FixMicrocontactWall::write_restart(FILE* fp) {
+  if (comm->me != 0) return;
+  double values[1 + walls * restart_values];
+  values[0] = first_ ? 1.0 : 0.0;
+  for (int w = 0; w < walls; ++w) {
+    const Wall& wall = walls_[w];
+    const double mine[restart_values] = {wall.position, wall.velocity, wall.previous, wall.work};
+    std::memcpy(&values[1 + w * restart_values], mine, sizeof mine);
+  }
+  const int bytes = int(sizeof values);
+  std::fwrite(&bytes, sizeof bytes, 1, fp);
+  std::fwrite(values, sizeof values, 1, fp);
+}
+
+void FixMicrocontactWall::restart(char* buf) {
+  double values[1 + walls * restart_values];
+  std::memcpy(values, buf, sizeof values);  // every process reads the same global record
+  first_ = values[0] != 0.0;
+  for (int w = 0; w < walls; ++w) {
+    Wall& wall = walls_[w];
+    const double* v = &values[1 + w * restart_values];
+    wall.position = v[0], wall.velocity = v[1], wall.previous = v[2], wall.work = v[3];
   }
 }
 

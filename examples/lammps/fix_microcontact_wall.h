@@ -5,6 +5,7 @@
 #pragma once
 
 #include <array>
+#include <cstdio>
 
 #include "fix.h"
 
@@ -21,6 +22,10 @@ class FixMicrocontactWall : public Fix {
   void post_integrate() override;
   void post_force(int vflag) override;
   double compute_vector(int n) override;
+  /// The walls' positions, speeds, last forces and work go into restart files; a fix of the same ID defined after
+  /// read_restart takes them over its keywords' positions and speeds (servos and their targets stay the keywords').
+  void write_restart(FILE* fp) override;
+  void restart(char* buf) override;
 
   static constexpr int walls = 4;     ///< xlo, xhi, ylo, yhi
   static constexpr int per_wall = 5;  ///< position, stress, force, contacts, work

@@ -6,8 +6,12 @@ if(TARGET biaxial)
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/biaxial_agreement.sh $<TARGET_FILE:lmp_microcontact>
                    $<TARGET_FILE:biaxial> ${CMAKE_CURRENT_BINARY_DIR}/biaxial_agreement)
   set_tests_properties(lammps_biaxial_agreement PROPERTIES LABELS lammps PROCESSORS 2)
+  add_test(NAME lammps_biaxial_restart
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/biaxial_restart.sh $<TARGET_FILE:lmp_microcontact>
+                   $<TARGET_FILE:biaxial> ${CMAKE_CURRENT_BINARY_DIR}/biaxial_restart)
+  set_tests_properties(lammps_biaxial_restart PROPERTIES LABELS lammps)
 else()
-  message(STATUS "tests/lammps: no examples/biaxial target, lammps_biaxial_agreement left out")
+  message(STATUS "tests/lammps: no examples/biaxial target, the lammps_biaxial tests left out")
 endif()
 
 if(NOT TARGET lammps_packing)

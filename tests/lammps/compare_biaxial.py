@@ -3,8 +3,9 @@
 examples/biaxial (the first on the same sample, the others on other seeds), stress_strain.csv columns; exit status 1
 when a check fails (docs/lammps.md, "What is tested").
 
-- Spread: at each strain of STRAINS and at the peak, the LAMMPS deviatoric stress lies within mean +- K s of the
-  references (s their sample standard deviation).
+- Spread: at each strain of STRAINS, at the peak and, after it, averaged over each strain window of WINDOWS (where
+  the curves of a failing sample jump from event to event, a point says little), the LAMMPS deviatoric stress lies
+  within mean +- K s of the references (s their sample standard deviation).
 - Same sample: up to the first bond break (in either run) the LAMMPS curve follows the first reference within
   SAME_SAMPLE times its largest stress there, and the two peaks agree within PEAK."""
 import bisect
@@ -12,7 +13,8 @@ import csv
 import statistics
 import sys
 
-STRAINS = [0.005, 0.01, 0.02, 0.03, 0.05, 0.1, 0.14]
+STRAINS = [0.005, 0.01]
+WINDOWS = [(0.02, 0.05), (0.05, 0.10), (0.10, 0.145)]
 K = 3.0  # see docs/lammps.md: seed 1's own curve lies within 1.15 s of the mean (3 runs), K leaves room beyond it
 SAME_SAMPLE = 0.01  # measured 1.3e-3
 PEAK = 0.03  # measured 0.9 %
@@ -35,6 +37,12 @@ def at(rows, strain, key="deviatoric_stress_mpa"):
     return y0 + (y1 - y0) * (strain - x0) / (x1 - x0)
 
 
+def window(rows, low, high, points=100):
+    """The mean of the deviatoric stress over [low, high], sampled evenly (the rows' own spacing may differ)."""
+    values = [at(rows, low + (high - low) * (k + 0.5) / points) for k in range(points)]
+    return None if None in values else sum(values) / points
+
+
 def peak(rows):
     return max(r["deviatoric_stress_mpa"] for r in rows)
 
@@ -53,12 +61,14 @@ def check(name, value, low, high):
 
 
 print(f"== spread of {len(refs)} runs of examples/biaxial, mean +- {K} s (MPa)")
-for strain in STRAINS + ["peak"]:
-    values = [peak(r) if strain == "peak" else at(r, strain) for r in refs]
+measures = [(f"strain {e}", lambda rows, e=e: at(rows, e)) for e in STRAINS] + [("peak", peak)]
+measures += [(f"mean over strain {a}-{b}", lambda rows, a=a, b=b: window(rows, a, b)) for a, b in WINDOWS]
+for name, measure in measures:
+    values = [measure(r) for r in refs]
     if None in values:
-        sys.exit(f"a reference curve does not reach strain {strain}")
+        sys.exit(f"a reference curve does not reach the {name}")
     mean, s = statistics.mean(values), statistics.stdev(values)
-    check(f"strain {strain}", peak(lammps) if strain == "peak" else at(lammps, strain), mean - K * s, mean + K * s)
+    check(name, measure(lammps), mean - K * s, mean + K * s)
 
 same = refs[0]
 first_break = min(next((r["axial_strain"] for r in rows if r["microcracks"] > 0), 1.0) for rows in (lammps, same))
