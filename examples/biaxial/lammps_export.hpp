@@ -38,6 +38,7 @@ struct LammpsSample {
 
 /// What in.biaxial.lmp needs besides the disks: the laws, the step and the walls' motion of this run.
 struct LammpsRun {
+  std::string rolling;                                     ///< the rolling part's name (microcontact::RollingParts)
   double kn = 0, ks = 0, mu = 0, rtb = 0, bond_width = 0;  ///< the pair law's K_n, K_s, mu, R_tb (N/m, 1, N), B (m)
   double wall_kn = 0;                                      ///< N/m, the frictionless wall spring
   double dt = 0;                                           ///< s
@@ -90,6 +91,7 @@ inline void write_lammps_sample(const std::string& dir, const LammpsSample& s, c
   std::FILE* f = vars.first;
   std::fprintf(f, "# the biaxial run's settings for in.biaxial.lmp (SI units, 1 m thickness)\n");
   const auto var = [f](const char* name, double v) { std::fprintf(f, "variable %s equal %.17g\n", name, v); };
+  std::fprintf(f, "variable rolling string %s\n", r.rolling.c_str());
   var("density", s.disks.empty() ? 0 : s.disks.front().density);
   var("kn", r.kn), var("ks", r.ks), var("mu", r.mu), var("rtb", r.rtb);
   var("bond_width", r.bond_width), var("wall_kn", r.wall_kn), var("eq12", r.eq12 ? 1 : 0);

@@ -200,7 +200,7 @@ int run(const Options& o) {
   if (!o.export_lammps.empty()) {
     const auto& servo = world.walls()[left].servo;
     write_lammps_sample(o.export_lammps, sample,
-                        {double(p.kn), double(p.ks), double(p.mu), double(p.shear_strength), double(p.width),
+                        {o.rolling, double(p.kn), double(p.ks), double(p.mu), double(p.shear_strength), double(p.width),
                          double(wall_parameters.kn), shearing_dt, sh.platen_speed, sh.strain_rate,
                          double(servo.target_stress), double(servo.max_speed), double(servo.relaxation),
                          o.local_damping, o.strain_end, nonlinear, linear_bond_strength});

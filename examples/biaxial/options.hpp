@@ -45,10 +45,11 @@ struct Options {
   double inertial_number = 1e-3;      ///< I reached if the mean stress fell to half the confinement: sets the rate
   double local_damping = 0.7;         ///< Cundall's local damping coefficient
   double confining_mpa = 0.2;
-  double porosity = 0.16;     ///< porosity the nominal disk sizes are scaled to (2D)
-  bool force = false;         ///< --force: accept a time-step fraction beyond stable_dt_fraction
-  std::string export_lammps;  ///< --export-lammps DIR: the prepared sample for LAMMPS (lammps_export.hpp); "" = none
+  double porosity = 0.16;  ///< porosity the nominal disk sizes are scaled to (2D)
+  bool force = false;      ///< --force: accept a time-step fraction beyond stable_dt_fraction
   bool help = false;
+
+  std::string export_lammps;  ///< --export-lammps DIR: the prepared sample for LAMMPS (lammps_export.hpp); "" = none
 
   double preparation_dt_fraction() const { return prepare_dt_fraction > 0 ? prepare_dt_fraction : dt_fraction; }
 };
