@@ -10,6 +10,12 @@ if(TARGET biaxial)
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/biaxial_restart.sh $<TARGET_FILE:lmp_microcontact>
                    $<TARGET_FILE:biaxial> ${CMAKE_CURRENT_BINARY_DIR}/biaxial_restart)
   set_tests_properties(lammps_biaxial_restart PROPERTIES LABELS lammps)
+  # --export-lammps refuses what pair_style microcontact cannot do: exit status 2, the option named.
+  add_test(NAME lammps_biaxial_export_bad_option
+           COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:biaxial> "-DARGS=--eq12;cancelled;--export-lammps;never"
+                   "-DNAMED=option --export-lammps: pair_style microcontact has Eq. 12 as printed only"
+                   -P ${PROJECT_SOURCE_DIR}/tests/biaxial/expect_usage_error.cmake)
+  set_tests_properties(lammps_biaxial_export_bad_option PROPERTIES LABELS lammps)
 else()
   message(STATUS "tests/lammps: no examples/biaxial target, the lammps_biaxial tests left out")
 endif()
