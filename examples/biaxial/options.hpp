@@ -54,6 +54,8 @@ struct Options {
   bool force = false;                        ///< --force: accept a time-step fraction beyond stable_dt_fraction
   bool help = false;
 
+  std::string export_lammps;  ///< --export-lammps DIR: the prepared sample for LAMMPS (lammps_export.hpp); "" = none
+
   double preparation_dt_fraction() const { return prepare_dt_fraction > 0 ? prepare_dt_fraction : dt_fraction; }
 };
 
@@ -81,7 +83,7 @@ inline std::string usage_text() {
          "               [--inertial-number X (default " +
          detail::shortest(Options{}.inertial_number) +
          ")] [--damping X] [--confining MPA] [--porosity X] [--force]\n"
-         "               [--confinement-steps N]\n"
+         "               [--confinement-steps N] [--export-lammps DIR]\n"
          "The paper's biaxial test (An et al. 2018, section 2.4); see docs/biaxial.md.\n";
 }
 
@@ -198,11 +200,17 @@ inline Options parse_options(int argc, const char* const* argv) {
     } else if (option == "--confinement-steps") {
       o.confinement_steps = std::uint64_t(
           number("an integer in [2000, 1e8]", [](double v) { return v >= 2000 && v <= 1e8 && v == std::floor(v); }));
+    } else if (option == "--export-lammps") {
+      o.export_lammps = value();
+      detail::require(!o.export_lammps.empty(), option, o.export_lammps, "a directory name");
     } else {
       throw usage_error("unknown option '" + option + "'");
     }
   }
   if (o.quick && !particles_given) o.particles = 1000;
+  if (!o.export_lammps.empty() && o.eq12 != Eq12Form::printed)
+    throw usage_error(
+        "option --export-lammps: pair_style microcontact has Eq. 12 as printed only, not --eq12 cancelled or held");
   for (const auto& [option, fraction] :
        {std::pair{"--dt-fraction", o.dt_fraction}, std::pair{"--prepare-dt-fraction", o.prepare_dt_fraction}})
     if (fraction > stable_dt_fraction && !o.force)
