@@ -1,28 +1,36 @@
 #!/usr/bin/env bash
 # bench.sh BUILD [RUNS]: pair_style microcontact against pair granular inside LAMMPS, both through
 # lmp_microcontact on the 21,000-disk packing of bench/lammps (1000 steps of prescribed motion, the mapping of
-# docs/performance.md, slip lammps), on 1 and 2 processes; prints the Pair time per step (median of RUNS, default
-# 3) in ms. A measurement, not a test: the forces agree (tests/lammps/granular_agreement.sh). BUILD is a build
-# folder configured with -DMICROCONTACT_BUILD_LAMMPS=ON -DMICROCONTACT_BUILD_BENCH=ON.
+# docs/performance.md, slip lammps), on 1 and 2 processes. The runs are interleaved (each repetition runs every
+# case once), so that a busy machine slows both styles alike; prints, per case, the medians of RUNS (default 5)
+# of LAMMPS's Pair time and Loop time in ns per contact per step (the contacts of the packing at the start), and
+# granular over microcontact. A measurement, not a test: the forces agree (tests/lammps/granular_agreement.sh).
+# BUILD is a build folder configured with -DMICROCONTACT_BUILD_LAMMPS=ON -DMICROCONTACT_BUILD_BENCH=ON.
 set -euo pipefail
-build=$(cd "$1" && pwd) runs=${2:-3}
+build=$(cd "$1" && pwd) runs=${2:-5} steps=1000
 here=$(cd "$(dirname "$0")" && pwd)
 tests=$here/../../tests/lammps
 work=$build/lammps-bench
 rm -rf "$work" && mkdir -p "$work" && cd "$work"
-"$build/bench/lammps/lammps_packing" generate . >/dev/null
+contacts=$("$build/bench/lammps/lammps_packing" generate . | awk '$1 == "contacts" { print $2 }')
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
-median() { sort -g | awk '{ v[NR] = $1 } END { print v[int((NR + 1) / 2)] }'; }
-echo "| processes | pair granular, ms per step | pair microcontact, ms per step | ratio |"
-echo "|---|---|---|---|"
-for np in 1 2; do
-  for pair in granular rolling_friction; do
-    for run in $(seq "$runs"); do
+for run in $(seq "$runs"); do
+  for np in 1 2; do
+    for pair in granular rolling_friction; do
       mpirun -np $np "$build/examples/lammps/lmp_microcontact" -in "$tests/in.packing.lmp" -var dir . \
-        -var pair "$tests/$pair.lmp" -var steps 1000 -var dump out.dump -log $pair.$np.$run.log -screen none
-      awk '$1 == "Pair" { print $5 }' $pair.$np.$run.log  # average over processes, s for 1000 steps
-    done | median >$pair.$np.median
+        -var pair "$tests/$pair.lmp" -var steps $steps -var dump out.dump -log $pair.$np.$run.log -screen none
+      # Pair: the average over processes; Loop time: wall time of the run, both s for all steps
+      awk '$1 == "Pair" { print $5 }' $pair.$np.$run.log >>$pair.$np.pair
+      awk '$1 == "Loop" && $2 == "time" { print $4 }' $pair.$np.$run.log >>$pair.$np.loop
+    done
   done
-  awk -v np=$np -v g="$(cat granular.$np.median)" -v m="$(cat rolling_friction.$np.median)" \
-    'BEGIN { printf "| %d | %.2f | %.2f | %.2f |\n", np, g, m, g / m }'
+done
+median() { sort -g "$1" | awk -v s=$((steps * contacts)) '{ v[NR] = $1 } END { print v[int((NR + 1) / 2)] / s * 1e9 }'; }
+echo "$contacts contacts, $steps steps, medians of $runs runs, ns per contact per step"
+echo "| processes | Pair: granular | Pair: microcontact | ratio | Loop: granular | Loop: microcontact | ratio |"
+echo "|---|---|---|---|---|---|---|"
+for np in 1 2; do
+  awk -v np=$np -v gp="$(median granular.$np.pair)" -v mp="$(median rolling_friction.$np.pair)" \
+    -v gl="$(median granular.$np.loop)" -v ml="$(median rolling_friction.$np.loop)" \
+    'BEGIN { printf "| %d | %.1f | %.1f | %.2f | %.1f | %.1f | %.2f |\n", np, gp, mp, gp / mp, gl, ml, gl / ml }'
 done

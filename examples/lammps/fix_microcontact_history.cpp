@@ -3,6 +3,7 @@
 #include <mpi.h>
 
 #include <algorithm>
+#include <cstring>
 #include <string>
 
 #include "atom.h"
@@ -11,6 +12,10 @@
 #include "neigh_list.h"
 
 namespace LAMMPS_NS {
+
+namespace {
+constexpr double zero_bits = 0.0;
+}
 
 FixMicrocontactHistory::FixMicrocontactHistory(LAMMPS* lmp, int narg, char** arg) : Fix(lmp, narg, arg) {
   if (narg != 5) error->all(FLERR, "Illegal fix microcontact/history command");
@@ -33,43 +38,60 @@ FixMicrocontactHistory::~FixMicrocontactHistory() {
   atom->delete_callback(id, Atom::RESTART);
 }
 
+int FixMicrocontactHistory::setmask() {
+  return FixConst::PRE_EXCHANGE | FixConst::MIN_PRE_EXCHANGE | FixConst::POST_RUN;
+}
+
 void FixMicrocontactHistory::bind(NeighList* list) {
-  const int nlocal = atom->nlocal;
   const tagint* tag = atom->tag;
   const std::size_t w = std::size_t(words_);
-  std::vector<int> count(count_.size(), 0);
-  std::vector<tagint> partner(partner_.size(), 0);
-  std::vector<double> state(state_.size(), 0.0);
-  // A new slot of `owner` for `other`, holding what the atom carried for it; its offset in state.
-  const auto place = [&](int owner, tagint other) {
-    const int k = count[std::size_t(owner)]++;
-    if (k >= partners_) error->one(FLERR, "fix microcontact/history: an atom has more partners than allowed");
-    const std::size_t slot = base(owner) + std::size_t(k);
-    partner[slot] = other;
-    for (std::size_t m = base(owner), end = m + std::size_t(count_[std::size_t(owner)]); m < end; ++m) {
-      if (partner_[m] == other) {
-        std::copy_n(&state_[m * w], w, &state[slot * w]);
-        break;
-      }
-    }
-    return slot * w;
-  };
-  first_.assign(std::size_t(list->inum) + 1, 0);
-  slot_i_.clear();
-  slot_j_.clear();
+  std::size_t pairs = 0;
+  for (int ii = 0; ii < list->inum; ++ii) pairs += std::size_t(list->numneigh[list->ilist[ii]]);
+  pairs_.assign(pairs * w, 0.0);
+  double* s = pairs_.data();
   for (int ii = 0; ii < list->inum; ++ii) {
     const int i = list->ilist[ii];
-    first_[std::size_t(ii)] = slot_i_.size();
-    for (int jj = 0; jj < list->numneigh[i]; ++jj) {
-      const int j = list->firstneigh[i][jj] & NEIGHMASK;
-      slot_i_.push_back(place(i, tag[j]));
-      slot_j_.push_back(j < nlocal ? long(place(j, tag[i])) : -1L);
+    const std::size_t first = base(i), last = first + std::size_t(count_[std::size_t(i)]);
+    for (int jj = 0; jj < list->numneigh[i]; ++jj, s += w) {
+      const tagint other = tag[list->firstneigh[i][jj] & NEIGHMASK];
+      const tagint* carried = partner_.data();
+      const std::size_t m = std::size_t(std::find(carried + first, carried + last, other) - carried);
+      if (m < last) std::copy_n(&state_[m * w], w, s);
     }
   }
-  first_[std::size_t(list->inum)] = slot_i_.size();
-  count_.swap(count);
-  partner_.swap(partner);
-  state_.swap(state);
+  list_ = list;
+  nlocal_ = atom->nlocal;
+  unsynced_ = true;  // the atoms still carry the pairs that have left the list
+}
+
+void FixMicrocontactHistory::sync() {
+  if (!unsynced_ || !list_) return;
+  const NeighList& list = *list_;
+  const tagint* tag = atom->tag;
+  const std::size_t w = std::size_t(words_);
+  const auto keep = [&](int owner, tagint other, const double* s) {
+    const int k = count_[std::size_t(owner)]++;
+    if (k >= partners_) error->one(FLERR, "fix microcontact/history: an atom has more partners than allowed");
+    const std::size_t slot = base(owner) + std::size_t(k);
+    partner_[slot] = other;
+    std::copy_n(s, w, &state_[slot * w]);
+  };
+  // A state of zero bits is a new pair's: bind gives it back without being told.
+  const auto zero = [w](const double* s) {
+    return std::all_of(s, s + w, [](double v) { return std::memcmp(&v, &zero_bits, sizeof v) == 0; });
+  };
+  std::fill_n(count_.begin(), nlocal_, 0);
+  const double* s = pairs_.data();
+  for (int ii = 0; ii < list.inum; ++ii) {
+    const int i = list.ilist[ii];
+    for (int jj = 0; jj < list.numneigh[i]; ++jj, s += w) {
+      if (zero(s)) continue;
+      const int j = list.firstneigh[i][jj] & NEIGHMASK;
+      keep(i, tag[j], s);
+      if (j < nlocal_) keep(j, tag[i], s);
+    }
+  }
+  unsynced_ = false;
 }
 
 void FixMicrocontactHistory::grow_arrays(int nmax) {
@@ -116,6 +138,7 @@ int FixMicrocontactHistory::unpack_exchange(int nlocal, double* buf) { return un
 
 // A restart record starts with its own length.
 int FixMicrocontactHistory::pack_restart(int i, double* buf) {
+  sync();
   const int n = pack(i, buf + 1) + 1;
   buf[0] = n;
   return n;
@@ -145,7 +168,10 @@ void FixMicrocontactHistory::restart(char* buf) {
                           : microcontact::lammps::Account{};
 }
 
-int FixMicrocontactHistory::size_restart(int i) { return 2 + count_[std::size_t(i)] * (1 + words_); }
+int FixMicrocontactHistory::size_restart(int i) {
+  sync();  // a restart file written during a run: the states of this step's forces
+  return 2 + count_[std::size_t(i)] * (1 + words_);
+}
 int FixMicrocontactHistory::maxsize_restart() { return 2 + partners_ * (1 + words_); }
 
 }  // namespace LAMMPS_NS

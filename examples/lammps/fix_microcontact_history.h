@@ -1,8 +1,8 @@
-/// @brief fix microcontact/history: each atom carries the contact states of its neighbour pairs, keyed by the
-/// partner's atom ID, so that a state moves with the atom between processes and goes into restart files
-/// (docs/lammps.md). pair_style microcontact creates it; between neighbour-list builds it keeps, parallel to the
-/// list, where each pair's state sits in the arrays of its two atoms. It also keeps the pair's Account, summed
-/// over processes into restart files.
+/// @brief fix microcontact/history: the contact states of pair_style microcontact (docs/lammps.md). Between
+/// neighbour-list builds the states sit in one array parallel to the list, a pair after the other; before atoms
+/// move between processes, at the end of a run and for restart files each atom gets the states of its pairs, keyed
+/// by the partner's atom ID, so that a state moves with the atom; after a build they go back into the array. It
+/// also keeps the pair's Account, summed over processes into restart files.
 #pragma once
 
 #include <cstddef>
@@ -20,21 +20,21 @@ class FixMicrocontactHistory : public Fix {
   /// fix ID group microcontact/history WORDS PARTNERS: a state of WORDS doubles, at most PARTNERS per atom.
   FixMicrocontactHistory(LAMMPS* lmp, int narg, char** arg);
   ~FixMicrocontactHistory() override;
-  int setmask() override { return 0; }
+  int setmask() override;
 
-  /// After a neighbour-list build: every pair of `list` gets the state its atoms carried for each other
-  /// (zero for a new pair); the atoms drop the states of partners no longer in the list.
+  /// After a neighbour-list build: every pair of `list` gets the state its first atom carried for the second
+  /// (zero for a new pair).
   void bind(class NeighList* list);
-  /// The state of the jj-th pair of the ii-th atom of the bound list, and, when its second atom is owned here,
-  /// the copy that atom carries (nullptr for a ghost: its owner keeps that copy).
-  double* state(std::size_t pair) noexcept { return &state_[slot_i_[pair]]; }
-  double* mirror(std::size_t pair) noexcept {
-    return slot_j_[pair] < 0 ? nullptr : &state_[std::size_t(slot_j_[pair])];
-  }
-  std::size_t first_pair(int ii) const noexcept { return first_[std::size_t(ii)]; }
+  /// The states of the bound list, pair after pair in list order, words() doubles each. The pair style marks
+  /// them changed() when it writes them.
+  double* states() noexcept { return pairs_.data(); }
+  void changed() noexcept { unsynced_ = true; }
   int words() const noexcept { return words_; }
   microcontact::lammps::Account account;  ///< this process's share
 
+  void pre_exchange() override { sync(); }
+  void min_pre_exchange() override { sync(); }
+  void post_run() override { sync(); }
   void write_restart(FILE* fp) override;
   void restart(char* buf) override;
 
@@ -49,6 +49,9 @@ class FixMicrocontactHistory : public Fix {
   int maxsize_restart() override;
 
  private:
+  /// Each owned atom of the bound list gets the non-zero states of its pairs (both atoms of a pair owned
+  /// here get a copy), when the array has changed since.
+  void sync();
   int pack(int i, double* buf) const;
   int unpack(int i, const double* buf);
   std::size_t base(int i) const noexcept { return std::size_t(i) * std::size_t(partners_); }
@@ -58,9 +61,10 @@ class FixMicrocontactHistory : public Fix {
   std::vector<int> count_;           ///< per atom: partners carried
   std::vector<tagint> partner_;      ///< per atom, per partner: its ID
   std::vector<double> state_;        ///< per atom, per partner: the state
-  std::vector<std::size_t> first_;   ///< per list atom: index of its first pair
-  std::vector<std::size_t> slot_i_;  ///< per pair: offset of the state in state_, in the list's atom i
-  std::vector<long> slot_j_;         ///< per pair: offset of the copy in atom j, or -1 for a ghost j
+  std::vector<double> pairs_;        ///< per pair of the bound list: the state
+  class NeighList* list_ = nullptr;  ///< the bound list
+  int nlocal_ = 0;                   ///< owned atoms when it was bound
+  bool unsynced_ = false;            ///< pairs_ has changed since the atoms got their states
 };
 
 }  // namespace LAMMPS_NS

@@ -60,35 +60,37 @@ class LawLoop final : public Loop {
  public:
   using State = typename Law::State;
   explicit LawLoop(const Parameters<double>& p) : law_(p) {}
-  int state_words() const noexcept override { return int((sizeof(State) + sizeof(double) - 1) / sizeof(double)); }
+  static constexpr std::size_t words = (sizeof(State) + sizeof(double) - 1) / sizeof(double);
+  int state_words() const noexcept override { return int(words); }
   std::string name() const override { return Law::name(); }
 
   /// Every pair is evaluated with the atom of lower ID as body i, so that its state does not depend on which
-  /// process sees it or in which order; both atoms' copies of the state are kept equal.
+  /// process sees it or in which order.
   void compute(const Frame& fr, Tally* tally) const override {
     const double dt = fr.step.dt;
-    std::size_t pair = 0;
+    double* stored = fr.history->states();
     for (int ii = 0; ii < fr.list->inum; ++ii) {
       const int i = fr.list->ilist[ii];
       const int* neighbours = fr.list->firstneigh[i];
-      for (int jj = 0; jj < fr.list->numneigh[i]; ++jj, ++pair) {
+      for (int jj = 0; jj < fr.list->numneigh[i]; ++jj, stored += words) {
         const int j = neighbours[jj] & NEIGHMASK;
+        State s;
+        std::memcpy(static_cast<void*>(&s), stored, sizeof s);
+        if (apart(fr, i, j) && !Law::bonded(s)) {  // no force, no history
+          std::memcpy(stored, &fresh, sizeof fresh);
+          continue;
+        }
         const int a = fr.tag[i] < fr.tag[j] ? i : j;
         const int b = a == i ? j : i;
         const Disk<double> da = disk(fr, a), db = disk(fr, b);
         ContactGeometry<double> g = disk_disk(da, db, dt);
-        double* stored = fr.history->state(pair);
-        double* mirror = fr.history->mirror(pair);
-        State s;
-        std::memcpy(static_cast<void*>(&s), stored, sizeof s);
-        if (g.increment.overlap <= 0.0 && !Law::bonded(s)) {  // apart and unbonded: no force, no history
-          s = State{};
-          save(s, stored, mirror);
+        if (g.increment.overlap <= 0.0 && !Law::bonded(s)) {
+          std::memcpy(stored, &fresh, sizeof fresh);
           continue;
         }
         if (fr.install_bonds && g.increment.overlap > 0.0) {
           Law::install_bond(s);
-          save(s, stored, mirror);
+          std::memcpy(stored, &s, sizeof s);
         }
         if (fr.setup) {  // as pair granular: the forces of the configuration, the history left as it is
           g.increment.d_shear = 0.0;
@@ -101,7 +103,7 @@ class LawLoop final : public Loop {
         const bool booked = a < fr.nlocal && !fr.setup;
         const Response<double> r = law_.update(s, g.increment, fr.step, booked ? fr.account->ledger : unbooked);
         if (booked && r.broke != Failure::none) fr.account->broken[std::size_t(r.broke)] += 1.0;
-        if (!fr.setup) save(s, stored, mirror);
+        if (!fr.setup) save(s, stored);
         const PairLoad<double> load = pair_load(g, r);
         if (a < fr.nlocal) add(fr, a, load.force_i, load.torque_i);
         if (b < fr.nlocal) add(fr, b, -load.force_i, load.torque_j);
@@ -112,14 +114,14 @@ class LawLoop final : public Loop {
 
   Census census(const Frame& fr) const override {
     Census c;
-    std::size_t pair = 0;
+    const double* stored = fr.history->states();
     for (int ii = 0; ii < fr.list->inum; ++ii) {
       const int i = fr.list->ilist[ii];
-      for (int jj = 0; jj < fr.list->numneigh[i]; ++jj, ++pair) {
+      for (int jj = 0; jj < fr.list->numneigh[i]; ++jj, stored += words) {
         const int j = fr.list->firstneigh[i][jj] & NEIGHMASK;
         if ((fr.tag[i] < fr.tag[j] ? i : j) >= fr.nlocal) continue;
         State s;
-        std::memcpy(static_cast<void*>(&s), fr.history->state(pair), sizeof s);
+        std::memcpy(static_cast<void*>(&s), stored, sizeof s);
         c.stored += law_.stored_energy(s);
         c.bonds += Law::bonded(s) ? 1.0 : 0.0;
       }
@@ -137,9 +139,20 @@ class LawLoop final : public Loop {
     d.mass = fr.rmass[k];
     return d;
   }
-  static void save(const State& s, double* stored, double* mirror) noexcept {
-    std::memcpy(stored, &s, sizeof s);
-    if (mirror) std::memcpy(mirror, &s, sizeof s);
+  /// Apart by more than rounding: the centre distance exceeds the radii's sum by a relative 5e-13, so that
+  /// disk_disk's overlap would be negative too. The test needs no square root and no state.
+  static bool apart(const Frame& fr, int i, int j) noexcept {
+    const double dx = fr.x[j][0] - fr.x[i][0], dy = fr.x[j][1] - fr.x[i][1];
+    const double reach = fr.radius[i] + fr.radius[j];
+    return dx * dx + dy * dy > reach * reach * (1.0 + 1e-12);
+  }
+  static constexpr State fresh{};
+  /// Word by word: the law has just written the fields one by one, and a wider load of them would wait.
+  static void save(const State& s, double* to) noexcept {
+    const char* from = reinterpret_cast<const char*>(&s);
+    constexpr std::size_t whole = sizeof(State) / sizeof(double), rest = sizeof(State) % sizeof(double);
+    for (std::size_t k = 0; k < whole; ++k) std::memcpy(to + k, from + k * sizeof(double), sizeof(double));
+    if constexpr (rest > 0) std::memcpy(to + whole, from + whole * sizeof(double), rest);
   }
   static void add(const Frame& fr, int k, const Vector2<double>& force, double torque) noexcept {
     fr.f[k][0] += force.x();
