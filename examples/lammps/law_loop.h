@@ -65,10 +65,12 @@ class LawLoop final : public Loop {
   std::string name() const override { return Law::name(); }
 
   /// Every pair is evaluated with the atom of lower ID as body i, so that its state does not depend on which
-  /// process sees it or in which order.
-  void compute(const Frame& fr, Tally* tally) const override {
+  /// process sees it or in which order. Flattened: an out-of-line call in the loop would make the compiler reload
+  /// LAMMPS's arrays and spill the ledger for every pair.
+  [[gnu::flatten]] void compute(const Frame& fr, Tally* tally) const override {
     const double dt = fr.step.dt;
     double* stored = fr.history->states();
+    EnergyLedger<double> ledger = fr.account->ledger;  // summed in the same order, but not through memory
     for (int ii = 0; ii < fr.list->inum; ++ii) {
       const int i = fr.list->ilist[ii];
       const int* neighbours = fr.list->firstneigh[i];
@@ -99,10 +101,13 @@ class LawLoop final : public Loop {
           g.increment.shear_velocity += 0.5 * g.increment.overlap * (da.spin + db.spin);
           g.increment.d_shear = g.increment.shear_velocity * dt;
         }
-        EnergyLedger<double> unbooked;  // a contact is booked once: where its atom a is owned, not in setup
-        const bool booked = a < fr.nlocal && !fr.setup;
-        const Response<double> r = law_.update(s, g.increment, fr.step, booked ? fr.account->ledger : unbooked);
-        if (booked && r.broke != Failure::none) fr.account->broken[std::size_t(r.broke)] += 1.0;
+        Response<double> r;
+        if (a < fr.nlocal && !fr.setup) {  // a contact is booked once: where its atom a is owned, not in setup
+          r = law_.update(s, g.increment, fr.step, ledger);
+          if (r.broke != Failure::none) fr.account->broken[std::size_t(r.broke)] += 1.0;
+        } else {
+          r = law_.update(s, g.increment, fr.step);
+        }
         if (!fr.setup) save(s, stored);
         const PairLoad<double> load = pair_load(g, r);
         if (a < fr.nlocal) add(fr, a, load.force_i, load.torque_i);
@@ -110,6 +115,7 @@ class LawLoop final : public Loop {
         if (tally) tally->pair(a, b, load.force_i, da.position - db.position);
       }
     }
+    fr.account->ledger = ledger;
   }
 
   Census census(const Frame& fr) const override {
