@@ -2,6 +2,7 @@
 /// update and loads for every pair of LAMMPS's neighbour list (docs/lammps.md).
 #pragma once
 
+#include <cstdint>
 #include <cstring>
 #include <memory>
 #include <string>
@@ -65,53 +66,59 @@ class LawLoop final : public Loop {
   std::string name() const override { return Law::name(); }
 
   /// Every pair is evaluated with the atom of lower ID as body i, so that its state does not depend on which
-  /// process sees it or in which order. Flattened: an out-of-line call in the loop would make the compiler reload
-  /// LAMMPS's arrays and spill the ledger for every pair.
+  /// process sees it or in which order. Flattened, and all it reads of the frame taken into locals: an
+  /// out-of-line call or a store through memcpy in the loop would make the compiler reload them for every pair.
   [[gnu::flatten]] void compute(const Frame& fr, Tally* tally) const override {
-    const double dt = fr.step.dt;
-    double* stored = fr.history->states();
+    if (fr.list->inum == 0) return;
+    const Arrays at(fr);
+    const int nlocal = fr.nlocal, inum = fr.list->inum;
+    const int *ilist = fr.list->ilist, *numneigh = fr.list->numneigh;
+    int* const* firstneigh = fr.list->firstneigh;
+    const StepContext<double> step = fr.step;
+    const bool setup = fr.setup, lammps_slip = fr.lammps_slip, install_bonds = fr.install_bonds;
     EnergyLedger<double> ledger = fr.account->ledger;  // summed in the same order, but not through memory
-    for (int ii = 0; ii < fr.list->inum; ++ii) {
-      const int i = fr.list->ilist[ii];
-      const int* neighbours = fr.list->firstneigh[i];
-      for (int jj = 0; jj < fr.list->numneigh[i]; ++jj, stored += words) {
+    double* stored = fr.history->states();
+    for (int ii = 0; ii < inum; ++ii) {
+      const int i = ilist[ii];
+      const int* neighbours = firstneigh[i];
+      for (int jj = 0, n = numneigh[i]; jj < n; ++jj, stored += words) {
         const int j = neighbours[jj] & NEIGHMASK;
         State s;
         std::memcpy(static_cast<void*>(&s), stored, sizeof s);
-        if (apart(fr, i, j) && !Law::bonded(s)) {  // no force, no history
+        if (at.apart(i, j) && !Law::bonded(s)) {  // no force, no history
           std::memcpy(stored, &fresh, sizeof fresh);
           continue;
         }
-        const int a = fr.tag[i] < fr.tag[j] ? i : j;
+        const int a = at.tag[i] < at.tag[j] ? i : j;
         const int b = a == i ? j : i;
-        const Disk<double> da = disk(fr, a), db = disk(fr, b);
-        ContactGeometry<double> g = disk_disk(da, db, dt);
+        const Disk<double> da = at.disk(a), db = at.disk(b);
+        ContactGeometry<double> g = disk_disk(da, db, step.dt);
         if (g.increment.overlap <= 0.0 && !Law::bonded(s)) {
           std::memcpy(stored, &fresh, sizeof fresh);
           continue;
         }
-        if (fr.install_bonds && g.increment.overlap > 0.0) {
+        if (install_bonds && g.increment.overlap > 0.0) {
           Law::install_bond(s);
           std::memcpy(stored, &s, sizeof s);
         }
-        if (fr.setup) {  // as pair granular: the forces of the configuration, the history left as it is
+        if (setup) {  // as pair granular: the forces of the configuration, the history left as it is
           g.increment.d_shear = 0.0;
           g.increment.d_rotation = 0.0;
-        } else if (fr.lammps_slip) {  // LAMMPS's slip velocity takes the radii as lever arms
+        } else if (lammps_slip) {  // LAMMPS's slip velocity takes the radii as lever arms
           g.increment.shear_velocity += 0.5 * g.increment.overlap * (da.spin + db.spin);
-          g.increment.d_shear = g.increment.shear_velocity * dt;
+          g.increment.d_shear = g.increment.shear_velocity * step.dt;
         }
         Response<double> r;
-        if (a < fr.nlocal && !fr.setup) {  // a contact is booked once: where its atom a is owned, not in setup
-          r = law_.update(s, g.increment, fr.step, ledger);
+        if (a < nlocal && !setup) {  // a contact is booked once: where its atom a is owned, not in setup
+          r = law_.update(s, g.increment, step, ledger);
           if (r.broke != Failure::none) fr.account->broken[std::size_t(r.broke)] += 1.0;
         } else {
-          r = law_.update(s, g.increment, fr.step);
+          r = law_.update(s, g.increment, step);
         }
-        if (!fr.setup) save(s, stored);
+        if (!setup) save(s, stored);
         const PairLoad<double> load = pair_load(g, r);
-        if (a < fr.nlocal) add(fr, a, load.force_i, load.torque_i);
-        if (b < fr.nlocal) add(fr, b, -load.force_i, load.torque_j);
+        if (a < nlocal) at.add(a, load.force_i, load.torque_i);
+        if (b < nlocal) at.add(b, -load.force_i, load.torque_j);
         if (tally) tally->pair(a, b, load.force_i, da.position - db.position);
       }
     }
@@ -136,34 +143,54 @@ class LawLoop final : public Loop {
   }
 
  private:
-  static Disk<double> disk(const Frame& fr, int k) noexcept {
-    Disk<double> d;
-    d.position = Vector2<double>(fr.x[k][0], fr.x[k][1]);
-    d.velocity = Vector2<double>(fr.v[k][0], fr.v[k][1]);
-    d.spin = fr.omega[k][2];
-    d.radius = fr.radius[k];
-    d.mass = fr.rmass[k];
-    return d;
-  }
-  /// Apart by more than rounding: the centre distance exceeds the radii's sum by a relative 5e-13, so that
-  /// disk_disk's overlap would be negative too. The test needs no square root and no state.
-  static bool apart(const Frame& fr, int i, int j) noexcept {
-    const double dx = fr.x[j][0] - fr.x[i][0], dy = fr.x[j][1] - fr.x[i][1];
-    const double reach = fr.radius[i] + fr.radius[j];
-    return dx * dx + dy * dy > reach * reach * (1.0 + 1e-12);
-  }
+  /// LAMMPS's per-atom arrays as the flat blocks they are (x[k] is x[0] + 3 k), one load less per access.
+  struct Arrays {
+    explicit Arrays(const Frame& fr)
+        : tag(fr.tag),
+          x(fr.x[0]),
+          v(fr.v[0]),
+          omega(fr.omega[0]),
+          radius(fr.radius),
+          rmass(fr.rmass),
+          f(fr.f[0]),
+          torque(fr.torque[0]) {}
+    Disk<double> disk(int k) const noexcept {
+      Disk<double> d;
+      d.position = Vector2<double>(x[3 * k], x[3 * k + 1]);
+      d.velocity = Vector2<double>(v[3 * k], v[3 * k + 1]);
+      d.spin = omega[3 * k + 2];
+      d.radius = radius[k];
+      d.mass = rmass[k];
+      return d;
+    }
+    /// Apart by more than rounding: the centre distance exceeds the radii's sum by a relative 5e-13, so that
+    /// disk_disk's overlap would be negative too. The test needs no square root and no state.
+    bool apart(int i, int j) const noexcept {
+      const double dx = x[3 * j] - x[3 * i], dy = x[3 * j + 1] - x[3 * i + 1];
+      const double reach = radius[i] + radius[j];
+      return dx * dx + dy * dy > reach * reach * (1.0 + 1e-12);
+    }
+    void add(int k, const Vector2<double>& force, double moment) const noexcept {
+      f[3 * k] += force.x();
+      f[3 * k + 1] += force.y();
+      torque[3 * k + 2] += moment;
+    }
+    const LAMMPS_NS::tagint* tag;
+    const double *x, *v, *omega, *radius, *rmass;
+    double *f, *torque;
+  };
   static constexpr State fresh{};
   /// Word by word: the law has just written the fields one by one, and a wider load of them would wait.
   static void save(const State& s, double* to) noexcept {
     const char* from = reinterpret_cast<const char*>(&s);
     constexpr std::size_t whole = sizeof(State) / sizeof(double), rest = sizeof(State) % sizeof(double);
-    for (std::size_t k = 0; k < whole; ++k) std::memcpy(to + k, from + k * sizeof(double), sizeof(double));
+    for (std::size_t k = 0; k < whole; ++k) {
+      std::uint64_t word;
+      std::memcpy(&word, from + k * sizeof word, sizeof word);
+      asm("" : "+r"(word));  // one register each: merged into a wider load, the copy would wait for the stores
+      std::memcpy(to + k, &word, sizeof word);
+    }
     if constexpr (rest > 0) std::memcpy(to + whole, from + whole * sizeof(double), rest);
-  }
-  static void add(const Frame& fr, int k, const Vector2<double>& force, double torque) noexcept {
-    fr.f[k][0] += force.x();
-    fr.f[k][1] += force.y();
-    fr.torque[k][2] += torque;
   }
   Law law_;
 };
