@@ -29,6 +29,8 @@ class FixMicrocontactHistory : public Fix {
   /// them changed() when it writes them.
   double* states() noexcept { return pairs_.data(); }
   void changed() noexcept { unsynced_ = true; }
+  /// The pair style and its list are going: the atoms keep what they got at the end of the last run.
+  void unbind() noexcept { list_ = nullptr; }
   int words() const noexcept { return words_; }
   microcontact::lammps::Account account;  ///< this process's share
 

@@ -38,6 +38,7 @@ struct Frame {
   bool lammps_slip = false;    ///< LAMMPS's slip velocity (arms r): the comparison with pair granular
   bool install_bonds = false;  ///< install the bond on every contact that touches now
   bool setup = false;          ///< LAMMPS's setup: forces of the current state, no increments, no history kept
+  bool ledger = true;          ///< book the energies in the account (else only the bonds broken)
 };
 
 /// Called for each pair that carries a load: atoms a, b (a has the lower ID), the force on a, a - b.
@@ -66,17 +67,45 @@ class LawLoop final : public Loop {
   std::string name() const override { return Law::name(); }
 
   /// Every pair is evaluated with the atom of lower ID as body i, so that its state does not depend on which
-  /// process sees it or in which order. Flattened, and all it reads of the frame taken into locals: an
-  /// out-of-line call or a store through memcpy in the loop would make the compiler reload them for every pair.
-  [[gnu::flatten]] void compute(const Frame& fr, Tally* tally) const override {
+  /// process sees it or in which order.
+  void compute(const Frame& fr, Tally* tally) const override {
     if (fr.list->inum == 0) return;
+    if (fr.ledger)
+      run<EnergyLedger<double>>(fr, tally);
+    else
+      run<NullLedger>(fr, tally);
+  }
+
+  Census census(const Frame& fr) const override {
+    Census c;
+    const double* stored = fr.history->states();
+    for (int ii = 0; ii < fr.list->inum; ++ii) {
+      const int i = fr.list->ilist[ii];
+      for (int jj = 0; jj < fr.list->numneigh[i]; ++jj, stored += words) {
+        const int j = fr.list->firstneigh[i][jj] & NEIGHMASK;
+        if ((fr.tag[i] < fr.tag[j] ? i : j) >= fr.nlocal) continue;
+        State s;
+        std::memcpy(static_cast<void*>(&s), stored, sizeof s);
+        c.stored += law_.stored_energy(s);
+        c.bonds += Law::bonded(s) ? 1.0 : 0.0;
+      }
+    }
+    return c;
+  }
+
+ private:
+  /// The loop for one kind of ledger. Flattened, and all it reads of the frame taken into locals: an out-of-line
+  /// call or a store through memcpy in the loop would make the compiler reload them for every pair.
+  template <class Ledger>
+  [[gnu::flatten]] void run(const Frame& fr, Tally* tally) const {
     const Arrays at(fr);
     const int nlocal = fr.nlocal, inum = fr.list->inum;
     const int *ilist = fr.list->ilist, *numneigh = fr.list->numneigh;
     int* const* firstneigh = fr.list->firstneigh;
     const StepContext<double> step = fr.step;
     const bool setup = fr.setup, lammps_slip = fr.lammps_slip, install_bonds = fr.install_bonds;
-    EnergyLedger<double> ledger = fr.account->ledger;  // summed in the same order, but not through memory
+    Ledger ledger;  // summed in the same order as through the account, but not through memory
+    if constexpr (Ledger::enabled) ledger = fr.account->ledger;
     double* stored = fr.history->states();
     for (int ii = 0; ii < inum; ++ii) {
       const int i = ilist[ii];
@@ -122,27 +151,9 @@ class LawLoop final : public Loop {
         if (tally) tally->pair(a, b, load.force_i, da.position - db.position);
       }
     }
-    fr.account->ledger = ledger;
+    if constexpr (Ledger::enabled) fr.account->ledger = ledger;
   }
 
-  Census census(const Frame& fr) const override {
-    Census c;
-    const double* stored = fr.history->states();
-    for (int ii = 0; ii < fr.list->inum; ++ii) {
-      const int i = fr.list->ilist[ii];
-      for (int jj = 0; jj < fr.list->numneigh[i]; ++jj, stored += words) {
-        const int j = fr.list->firstneigh[i][jj] & NEIGHMASK;
-        if ((fr.tag[i] < fr.tag[j] ? i : j) >= fr.nlocal) continue;
-        State s;
-        std::memcpy(static_cast<void*>(&s), stored, sizeof s);
-        c.stored += law_.stored_energy(s);
-        c.bonds += Law::bonded(s) ? 1.0 : 0.0;
-      }
-    }
-    return c;
-  }
-
- private:
   /// LAMMPS's per-atom arrays as the flat blocks they are (x[k] is x[0] + 3 k), one load less per access.
   struct Arrays {
     explicit Arrays(const Frame& fr)

@@ -7,6 +7,7 @@
 
 #include "atom.h"
 #include "comm.h"
+#include "compute.h"
 #include "domain.h"
 #include "error.h"
 #include "force.h"
@@ -33,6 +34,8 @@ PairMicrocontact::PairMicrocontact(LAMMPS* lmp) : Pair(lmp) {
 }
 
 PairMicrocontact::~PairMicrocontact() {
+  const int fix = modify->find_fix(history_id);
+  if (fix >= 0) static_cast<FixMicrocontactHistory*>(modify->fix[fix])->unbind();
   if (allocated) {
     memory->destroy(setflag);
     memory->destroy(cutsq);
@@ -103,6 +106,16 @@ void PairMicrocontact::settings(int narg, char** arg) {
   } catch (const std::exception& e) {
     error->all(FLERR, std::string("pair_style microcontact: ") + e.what());
   }
+  // Made here, where the input names the pair style, its fix comes before the fixes defined later: it gives the
+  // atoms their states before any of those adds or deletes atoms at the same step.
+  if (domain->box_exist) history();
+}
+
+FixMicrocontactHistory* PairMicrocontact::history() {
+  if (modify->find_fix(history_id) < 0)
+    modify->add_fix(std::string(history_id) + " all microcontact/history " + std::to_string(loop_->state_words()) +
+                    " " + std::to_string(partners_));
+  return static_cast<FixMicrocontactHistory*>(modify->fix[modify->find_fix(history_id)]);
 }
 
 void PairMicrocontact::coeff(int narg, char** arg) {
@@ -139,17 +152,12 @@ void PairMicrocontact::init_style() {
   }
   neighbor->request(this, instance_me);
 
-  const int words = loop_->state_words();
-  const int found = modify->find_fix(history_id);
-  if (found < 0) {
-    modify->add_fix(std::string(history_id) + " all microcontact/history " + std::to_string(words) + " " +
-                    std::to_string(partners_));
-    history_ = static_cast<FixMicrocontactHistory*>(modify->fix[modify->find_fix(history_id)]);
-  } else {
-    history_ = static_cast<FixMicrocontactHistory*>(modify->fix[found]);
-  }
-  if (history_->words() != words)
+  history_ = history();
+  if (history_->words() != loop_->state_words())
     error->all(FLERR, "pair_style microcontact: the law changed since its contact history was made");
+  ledger_ = false;
+  for (int k = 0; k < modify->ncompute; ++k)
+    ledger_ = ledger_ || std::string(modify->compute[k]->style) == "microcontact";
 
   double largest = 0.0;
   for (int i = 0; i < atom->nlocal; ++i) largest = std::max(largest, atom->radius[i]);
@@ -185,6 +193,7 @@ microcontact::lammps::Frame PairMicrocontact::frame() {
   frame.history = history_;
   frame.account = &history_->account;
   frame.lammps_slip = lammps_slip_;
+  frame.ledger = ledger_;
   return frame;
 }
 
@@ -206,6 +215,7 @@ void PairMicrocontact::compute(int eflag, int vflag) {
   virial.owner = this;
   virial.nlocal = atom->nlocal;
   loop_->compute(frame, evflag ? &virial : nullptr);
+  history_->changed();
   install_bonds_ = false;
 }
 

@@ -27,13 +27,15 @@ class PairMicrocontact : public Pair {
   void account(double* out);
 
  private:
-  double bond_strength();  ///< R_nb of this step, N
+  double bond_strength();             ///< R_nb of this step, N
+  FixMicrocontactHistory* history();  ///< the history fix, made when missing
   microcontact::lammps::Frame frame();
 
   std::unique_ptr<microcontact::lammps::Loop> loop_;
   FixMicrocontactHistory* history_ = nullptr;
   bool lammps_slip_ = false;
   bool install_bonds_ = false;     ///< at the next force computation
+  bool ledger_ = true;             ///< book the energies: some compute microcontact is defined
   double strength_ = 0.0;          ///< constant R_nb, N
   std::string strength_variable_;  ///< or an equal-style variable: R_nb itself, or the strain of Eq. 12
   int strength_index_ = -1;        ///< of that variable, found at init
