@@ -1,7 +1,9 @@
 /// @brief Umbrella header of the reference 2D integrator (docs/integrator.md).
 #pragma once
 
+#include "dem2d/archive.hpp"
 #include "dem2d/cell_list.hpp"
+#include "dem2d/checkpoint.hpp"
 #include "dem2d/contact_list.hpp"
 #include "dem2d/energy.hpp"
 #include "dem2d/microcrack.hpp"

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <string>
 #include <type_traits>
 #include <vector>
 
@@ -58,6 +59,7 @@ class World {
   using T = Scalar;
   using PairState = typename PairLaw::State;
   using WallState = typename WallLaw::State;
+  using LedgerType = Ledger;
   static_assert(std::is_same_v<T, typename WallLaw::Scalar>, "pair and wall laws must share the scalar");
 
   explicit World(PairLaw pair_law = PairLaw{}, WallLaw wall_law = WallLaw{}, Settings<T> settings = {})
@@ -189,7 +191,29 @@ class World {
   /// Energy::initial to the present stored + kinetic energy. Done automatically before the first step.
   void reset_energy();
 
+  // --- checkpoints (dem2d/checkpoint.hpp) -------------------------------------------------------------------
+
+  /// Hands every member that step() reads to `a`, in a fixed order. The cell list and the candidate
+  /// and dashpot buffers are scratch, refilled before they are read.
+  template <class Archive>
+  void checkpoint(Archive& a) {
+    members(*this, a);
+  }
+  template <class Archive>
+  void checkpoint(Archive& a) const {
+    members(*this, a);
+  }
+  /// What is wrong with the state (array sizes, contact indices), or "" when it can be stepped.
+  std::string inconsistency() const;
+
  private:
+  template <class Self, class Archive>
+  static void members(Self& s, Archive& a) {
+    a(s.settings_)(s.context_)(s.particles_)(s.walls_)(s.moved_velocity_)(s.previous_force_);
+    a(s.pairs_)(s.wall_contacts_)(s.x0_)(s.y0_)(s.max_shift_)(s.wall_point0_)(s.skin_)(s.dirty_)(s.rebuilds_);
+    a(s.ledger_)(s.gravity_work_)(s.local_work_)(s.dashpot_work_)(s.initial_)(s.kinetic_correction_);
+    a(s.tallies_started_)(s.failures_)(s.cracks_)(s.steps_)(s.time_);
+  }
   template <class Law>
   static bool idle(const Law& law, const typename Law::State& s) noexcept {
     return !law.bonded(s) && law.normal_force(s) == 0 && law.shear_force(s) == 0 && law.moment(s) == 0;
@@ -465,6 +489,27 @@ std::size_t World<P, W, L>::install_bonds(T gap) {
   }
   cracks_.reserve(cracks_.size() + bonded);
   return bonded;
+}
+
+template <class P, class W, class L>
+std::string World<P, W, L>::inconsistency() const {
+  const Particles<T>& p = particles_;
+  const std::size_t n = p.size(), walls = walls_.size();
+  for (const auto* v :
+       {&p.y, &p.vx, &p.vy, &p.spin, &p.radius, &p.density, &p.mass, &p.inertia, &p.fx, &p.fy, &p.torque, &x0_, &y0_})
+    if (v->size() != n && !(dirty_ && (v == &x0_ || v == &y0_))) return "a disk array is not of the disks' size";
+  if (moved_velocity_.size() != walls || previous_force_.size() != walls || (!dirty_ && wall_point0_.size() != walls))
+    return "a wall array is not of the walls' size";
+  for (const RigidWall<T>& w : walls_)
+    for (const int k : w.length_between)
+      if (k < -1 || k >= long(walls)) return "a wall's length_between names no wall";
+  for (const auto& c : pairs_.contacts())
+    if (c.i >= c.j || c.j >= n) return "a disk-disk contact names no disk";
+  for (const auto& c : wall_contacts_.contacts())
+    if (c.i >= n || c.j >= walls) return "a disk-wall contact names no disk or wall";
+  for (const Microcrack<T>& c : cracks_)
+    if (c.tracked && (c.i >= n || c.j >= (c.wall ? walls : n))) return "a microcrack names no disk or wall";
+  return "";
 }
 
 template <class P, class W, class L>
