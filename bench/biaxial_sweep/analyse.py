@@ -14,7 +14,7 @@ import sys
 
 def curve(run_dir):
     with open(os.path.join(run_dir, "stress_strain.csv")) as f:
-        rows = list(csv.DictReader(f))
+        rows = list(csv.DictReader(line for line in f if not line.startswith("#")))  # after the run id
     return [float(r["axial_strain"]) for r in rows], [float(r["deviatoric_stress_mpa"]) for r in rows]
 
 

@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "checkpoint.hpp"
 #include "dem2d/world.hpp"
 #include "microcontact/bond_strength.hpp"
 #include "microcontact/contact_law.hpp"
@@ -28,6 +29,7 @@
 #include "preparation.hpp"
 #include "progress.hpp"
 #include "report.hpp"
+#include "result_set.hpp"
 #include "shearing.hpp"
 
 namespace biaxial {
@@ -170,31 +172,47 @@ int run(const Options& o) {
   using WallLaw = dem2d::FrictionlessWall<T>;
   const Law law = make_law<Law>(p, o);  // before the wall's law, which reads the same K_n
   dem2d::World<Law, WallLaw, Ledger> world(law, WallLaw(wall_parameters), settings);
-  std::filesystem::create_directories(o.out);  // only once every parameter is valid
-
-  const Preparation prep = prepare(world, o, diameters, progress);
+  // Only once every parameter is valid: the run's folder, or the interrupted one it continues.
+  const bool resuming = !o.resume.empty();
+  ResultSet set(o.out, resuming ? read_checkpoint_header(o.resume + "/" + checkpoint_name).run_id : "", o.resume);
+  for (const std::string& d : set.interrupted_runs())
+    progress.note("an interrupted run's folder is left beside: continue it with --resume " + d + ", or remove it");
+  interruption::arm(set.out(), resuming ? "" : set.dir());
+  RunState state{{set.run_id(), set.out(), o.command_line, 0}, {}, 0};
+  Shearing resumed;
+  if (resuming) {
+    load_checkpoint(set.file(checkpoint_name), state, resumed, world);
+    ++state.header.resumes;
+  } else {
+    state.prep = prepare(world, o, diameters, progress);
+  }
+  const Preparation& prep = state.prep;
   progress.note("prepared: " + std::to_string(world.particles().size()) + " disks, " + std::to_string(prep.bonded) +
                 " bonds, porosity " + std::to_string(prep.porosity) +
                 (prep.confined ? "" : " (confinement not converged)"));
   // Shearing's own step, when --prepare-dt-fraction set another for the preparation (same critical step).
   const double shearing_dt = prep.dt * (o.dt_fraction / o.preparation_dt_fraction());
   if (o.prepare_dt_fraction > 0) world.settings().time_step = T(shearing_dt);
-  const double initial_energy = world.energy().strain + world.energy().kinetic;
+  if (!resuming) state.initial_energy = world.energy().strain + world.energy().kinetic;
+  const double initial_energy = state.initial_energy;
 
   const auto eq12 = o.eq12 == Eq12Form::cancelled ? mc::Eq12Strength<T>::cancelled() : mc::Eq12Strength<T>();
   const mc::ConstantStrength<T> constant{T(linear_bond_strength)};
   const bool nonlinear = o.model == Model::nonlinear;
   const auto strength = [&](T strain) { return nonlinear ? eq12(strain) : constant(strain); };
-  const Shearing sh = shear(world, o, 2 * prep.mean_radius, Sand::density, strength, progress);
+  interruption::defer();  // a signal from here on: a checkpoint, then exit
+  const Checkpoints<decltype(world)> checkpoints(set, state, world, resumed, o.checkpoint_every);
+  const Shearing sh =
+      shear(world, o, 2 * prep.mean_radius, Sand::density, strength, progress, std::move(resumed), checkpoints);
 
-  // Outputs.
-  write_csv(o.out + "/stress_strain.csv", sh.rows);
+  // Outputs, into the run's folder; summary.json last (ResultSet::commit).
+  write_csv(set.file("stress_strain.csv"), sh.rows);
   for (const Snapshot& s : sh.snapshots) {
     const std::string tag = percent_tag(s.strain);
-    write_force_chains(s, o.out + "/force_chains_" + tag + ".svg");
-    write_microcracks(s, o.out + "/microcracks_" + tag + ".svg");
+    write_force_chains(s, set.file("force_chains_" + tag + ".svg"));
+    write_microcracks(s, set.file("microcracks_" + tag + ".svg"));
   }
-  write_plots(sh, initial_energy, o.out);
+  write_plots(sh, initial_energy, set.dir());
 
   std::size_t peak = 0;
   for (std::size_t i = 0; i < sh.rows.size(); ++i)
@@ -246,6 +264,7 @@ int run(const Options& o) {
   parameters.add("quick", o.quick).add("strain_end", o.strain_end).add("inertial_number_target", o.inertial_number);
 
   Json summary;
+  summary.add("run_id", set.run_id()).add("resumes", (unsigned long long)state.header.resumes);
   summary.add("particles", long(particles)).add("particles_generated", prep.generated);
   summary.add("floating_removed", prep.removed).add("contacts_bonded_initial", long(prep.bonded));
   summary.add("porosity", prep.porosity).add("mean_radius_m", prep.mean_radius);
@@ -275,14 +294,14 @@ int run(const Options& o) {
   summary.add("ns_per_particle_step_cpu", sh.cpu_seconds * 1e9 / particle_steps);
   summary.add("peak_rss_mb", peak_rss_mb());
   summary.add("grading", grading).add("parameters", parameters);
-  summary.write(o.out + "/summary.json");
+  set.commit(summary.str());
   progress.note("done in " + std::to_string(int(wall_seconds)) + " s: peak " +
                 std::to_string(sh.rows[peak].deviatoric_stress_mpa) + " MPa at " +
                 std::to_string(100 * sh.rows[peak].axial_strain) + " %, " + std::to_string(last.microcracks) +
-                " microcracks; outputs in " + o.out);
+                " microcracks; outputs in " + set.out());
   const std::string problem = self_check(sh, e, o.ledger);
   if (problem.empty()) return 0;
-  std::fprintf(stderr, "biaxial: self-check failed: %s; outputs kept in %s\n", problem.c_str(), o.out.c_str());
+  std::fprintf(stderr, "biaxial: self-check failed: %s; outputs kept in %s\n", problem.c_str(), set.out().c_str());
   return 3;
 }
 
@@ -305,6 +324,7 @@ int main(int argc, char** argv) {
   biaxial::Options o;
   try {
     o = biaxial::parse_options(argc, argv);
+    if (!o.resume.empty() && !o.help) o = biaxial::resumed_options(o);
   } catch (const biaxial::usage_error& e) {
     std::fprintf(stderr, "biaxial: %s\n%s", e.what(), biaxial::usage_text().c_str());
     return 2;
@@ -321,6 +341,12 @@ int main(int argc, char** argv) {
   } catch (const microcontact::invalid_parameter& e) {
     std::fprintf(stderr, "biaxial: %s\n", e.what());
     return 2;
+  } catch (const biaxial::busy_error& e) {
+    std::fprintf(stderr, "biaxial: %s\n", e.what());
+    return 4;
+  } catch (const biaxial::interrupted& e) {
+    std::fprintf(stderr, "biaxial: %s\n", e.what());
+    return 128 + e.signal;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "biaxial: error: %s\n", e.what());
     return 1;

@@ -1,6 +1,7 @@
 /// @brief Command-line options of the biaxial example, validated at the boundary (docs/biaxial.md).
 #pragma once
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdint>
@@ -45,8 +46,11 @@ struct Options {
   double inertial_number = 1e-3;      ///< I reached if the mean stress fell to half the confinement: sets the rate
   double local_damping = 0.7;         ///< Cundall's local damping coefficient
   double confining_mpa = 0.2;
-  double porosity = 0.16;  ///< porosity the nominal disk sizes are scaled to (2D)
-  bool force = false;      ///< --force: accept a time-step fraction beyond stable_dt_fraction
+  double porosity = 0.16;                 ///< porosity the nominal disk sizes are scaled to (2D)
+  bool force = false;                     ///< --force: accept a time-step fraction beyond stable_dt_fraction
+  std::uint64_t checkpoint_every = 0;     ///< shearing steps between checkpoints; 0: none (checkpoint.hpp)
+  std::string resume;                     ///< an interrupted run's folder to continue (result_set.hpp)
+  std::vector<std::string> command_line;  ///< the arguments after the program name, kept in checkpoints
   bool help = false;
 
   double preparation_dt_fraction() const { return prepare_dt_fraction > 0 ? prepare_dt_fraction : dt_fraction; }
@@ -64,6 +68,8 @@ inline std::string usage_text() {
          "               [--scalar double|float] [--ledger on|off] [--dt-fraction X] [--width B | --beta X]\n"
          "               [--prepare-dt-fraction X] [--eq12 printed|cancelled]\n"
          "               [--inertial-number X] [--damping X] [--confining MPA] [--porosity X] [--force]\n"
+         "               [--checkpoint-every STEPS]\n"
+         "       biaxial --resume DIR [--checkpoint-every STEPS]\n"
          "The paper's biaxial test (An et al. 2018, section 2.4); see docs/biaxial.md.\n";
 }
 
@@ -101,7 +107,9 @@ E parse_choice(const std::string& option, const std::string& text, std::initiali
 /// `--quick` sets 1000 particles unless --particles is given.
 inline Options parse_options(int argc, const char* const* argv) {
   Options o;
+  o.command_line.assign(argv + std::min(argc, 1), argv + argc);
   bool particles_given = false;
+  std::string run_option;  // one that --resume does not take
   for (int i = 1; i < argc; ++i) {
     const std::string option = argv[i];
     const auto value = [&]() -> std::string {
@@ -115,6 +123,7 @@ inline Options parse_options(int argc, const char* const* argv) {
       return v;
     };
     using detail::parse_choice;
+    if (option != "--resume" && option != "--checkpoint-every" && run_option.empty()) run_option = option;
     if (option == "--help" || option == "-h") {
       o.help = true;
     } else if (option == "--quick") {
@@ -173,10 +182,21 @@ inline Options parse_options(int argc, const char* const* argv) {
       o.confining_mpa = number("> 0 (MPa)", [](double v) { return v > 0; });
     } else if (option == "--porosity") {
       o.porosity = number("in [0.1, 0.5]", [](double v) { return v >= 0.1 && v <= 0.5; });
+    } else if (option == "--checkpoint-every") {
+      o.checkpoint_every = std::uint64_t(number("an integer in [1, 1e12] (shearing steps)",
+                                                [](double v) { return v >= 1 && v <= 1e12 && v == std::floor(v); }));
+    } else if (option == "--resume") {
+      o.resume = value();
+      detail::require(!o.resume.empty(), option, o.resume, "a directory name");
     } else {
       throw usage_error("unknown option '" + option + "'");
     }
   }
+  if (!o.resume.empty() && !run_option.empty() && !o.help)
+    throw usage_error(
+        "option --resume takes no other option but --checkpoint-every (the run's own are in its "
+        "checkpoint), not " +
+        run_option);
   if (o.quick && !particles_given) o.particles = 1000;
   for (const auto& [option, fraction] :
        {std::pair{"--dt-fraction", o.dt_fraction}, std::pair{"--prepare-dt-fraction", o.prepare_dt_fraction}})

@@ -34,6 +34,15 @@ struct Shearing {
   double cpu_seconds = 0;  ///< user + system time of the process over the stage (the machine may be shared)
   double bond_strength_min = 0, bond_strength_max = 0;  ///< R_nb handed to the laws, N
   dem2d::Energy energy;                                 ///< at the end
+  // The loop's own bookkeeping, for a continuation from a checkpoint (checkpoint.hpp).
+  bool started = false;   ///< the platens and servos are set and the tallies restarted
+  double h0 = 0, a0 = 0;  ///< box height and area when shearing began, m, m^2
+  double next_row = 0;    ///< axial strain of the next table row
+};
+
+/// shear()'s default for what runs after each step: nothing.
+struct NoHook {
+  void operator()(Shearing&) const noexcept {}
 };
 
 /// User + system CPU time of this process so far, s.
@@ -94,35 +103,43 @@ Snapshot snapshot(const World& world, double strain) {
 /// pressure: eps_dot = I / (d_mean sqrt(2 rho / sigma_c)) (under compression the mean stress stays
 /// near or above sigma_c, but dips below it for a moment when many bonds break at once). `strength(eps)`
 /// gives R_nb at the axial strain eps, evaluated once per step. Energies count from here.
-template <class World, class Strength>
-Shearing shear(World& world, const Options& o, double d_mean, double density, Strength strength, Progress& progress) {
+/// `resumed`: a shearing continued from a checkpoint (with its World); `after_step(out)` runs after each
+/// step (out.seconds and out.cpu_seconds are its to set, e.g. before a checkpoint).
+template <class World, class Strength, class AfterStep = NoHook>
+Shearing shear(World& world, const Options& o, double d_mean, double density, Strength strength, Progress& progress,
+               Shearing resumed = {}, AfterStep after_step = {}) {
   using T = typename World::Scalar;
   const auto start = std::chrono::steady_clock::now();
   const double cpu_start = cpu_seconds();
-  Shearing out;
-  const double sigma_c = o.confining_mpa * 1e6;
-  out.strain_rate = o.inertial_number / (d_mean * std::sqrt(2 * density / sigma_c));
-  const BoxState box0 = measure_box(world);
-  const double h0 = box0.height, a0 = box0.width * box0.height;
-  out.platen_speed = 0.5 * out.strain_rate * h0;
+  Shearing out = std::move(resumed);
+  const double seconds_before = out.seconds, cpu_before = out.cpu_seconds;
   auto& w = world.walls();
-  w[bottom].servo.active = w[top].servo.active = false;
-  w[bottom].velocity = dem2d::Vector2<T>(T(0), T(out.platen_speed));
-  w[top].velocity = dem2d::Vector2<T>(T(0), T(-out.platen_speed));
-  for (std::size_t s : {std::size_t(left), std::size_t(right)}) {
-    w[s].servo.target_stress = T(sigma_c);
-    w[s].servo.max_speed = T(20 * out.strain_rate * box0.width);
+  if (!out.started) {
+    const double sigma_c = o.confining_mpa * 1e6;
+    out.strain_rate = o.inertial_number / (d_mean * std::sqrt(2 * density / sigma_c));
+    const BoxState box0 = measure_box(world);
+    out.h0 = box0.height, out.a0 = box0.width * box0.height;
+    out.platen_speed = 0.5 * out.strain_rate * out.h0;
+    w[bottom].servo.active = w[top].servo.active = false;
+    w[bottom].velocity = dem2d::Vector2<T>(T(0), T(out.platen_speed));
+    w[top].velocity = dem2d::Vector2<T>(T(0), T(-out.platen_speed));
+    for (std::size_t s : {std::size_t(left), std::size_t(right)}) {
+      w[s].servo.target_stress = T(sigma_c);
+      w[s].servo.max_speed = T(20 * out.strain_rate * box0.width);
+    }
+    world.reset_energy();
+    out.bond_strength_min = 1e300, out.bond_strength_max = 0;
+    out.started = true;
   }
-  world.reset_energy();
+  const double h0 = out.h0, a0 = out.a0;
 
   const double row_every = std::min(0.001, o.strain_end / 100);
   const double dt = double(world.settings().time_step);
   const std::uint64_t expected = std::uint64_t(o.strain_end / out.strain_rate / dt) + 1;
   out.rows.reserve(std::size_t(o.strain_end / row_every) + 8);
   out.cracks_by_mode.reserve(out.rows.capacity());
-  std::size_t next_snapshot = 0;
-  double next_row = 0;
-  out.bond_strength_min = 1e300, out.bond_strength_max = 0;
+  std::size_t next_snapshot = out.snapshots.size();
+  double& next_row = out.next_row;
   progress.stage("shearing");
   const auto row = [&](double strain) {
     const BoxState b = measure_box(world);
@@ -170,10 +187,11 @@ Shearing shear(World& world, const Options& o, double d_mean, double density, St
     world.step();
     ++out.steps;
     progress.update(double(out.steps) / double(expected), out.steps, strain);
+    after_step(out);
   }
   if (out.rows.back().axial_strain < strain) row(strain);
-  out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  out.cpu_seconds = cpu_seconds() - cpu_start;
+  out.seconds = seconds_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  out.cpu_seconds = cpu_before + cpu_seconds() - cpu_start;
   return out;
 }
 

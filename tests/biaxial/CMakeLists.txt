@@ -28,6 +28,13 @@ if(TARGET biaxial)
              COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:biaxial> "-DARGS=${option};${value}" -DNAMED=${named}
                      -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_usage_error.cmake)
   endforeach()
+  # Interruptions (interruptions.py): resumed runs equal one never stopped; the result set is complete or absent.
+  foreach(mode resume result-set)
+    add_test(NAME biaxial.interruptions.${mode}
+             COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/interruptions.py ${mode} $<TARGET_FILE:biaxial>
+                     ${CMAKE_CURRENT_BINARY_DIR}/interruptions_${mode})
+    set_tests_properties(biaxial.interruptions.${mode} PROPERTIES TIMEOUT 300)
+  endforeach()
   # An unstable run (forced past the stable step) fails its own check: exit 3, its outputs kept.
   add_test(NAME biaxial.self_check.unstable
            COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:biaxial> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/unstable

@@ -10,7 +10,7 @@ import xml.etree.ElementTree as ET
 
 HEADER = ("axial_strain,deviatoric_stress_mpa,volumetric_strain,microcracks,e_boundary,e_strain,e_friction,"
           "e_rolling,e_kinetic,e_bond,e_damping,e_residual")
-KEYS = ["particles", "contacts_bonded_initial", "peak_deviatoric_stress_mpa", "axial_strain_at_peak",
+KEYS = ["run_id", "resumes", "particles", "contacts_bonded_initial", "peak_deviatoric_stress_mpa", "axial_strain_at_peak",
         "microcracks_final", "microcracks_by_mode", "inertial_number_max", "energy_residual_relative", "steps",
         "wall_seconds", "dt_s", "strain_rate_per_s", "ns_per_particle_step", "peak_rss_mb", "energies_final_j",
         "parameters"]
@@ -30,7 +30,15 @@ def main(out, residual_bound, inertial_bound):
     if problems:
         return problems
 
+    with open(os.path.join(out, "summary.json")) as f:
+        run_id = json.load(f).get("run_id")
+    check(run_id, "summary.json has no run_id")
+    for name in ["stress_strain.csv"] + svgs:
+        with open(os.path.join(out, name)) as f:
+            check(f"run_id {run_id}" in f.read(), f"{name} does not carry the run id {run_id}")
+
     with open(os.path.join(out, "stress_strain.csv")) as f:
+        check(f.readline().startswith("# run_id "), "the CSV does not start with its run id")
         header = f.readline().strip()
         check(header == HEADER, f"CSV header is '{header}'")
         rows = [[float(x) for x in r] for r in csv.reader(f)]

@@ -1,0 +1,152 @@
+/// @brief The biaxial run's checkpoint: its command line and id, the preparation's results, the shearing
+/// so far and the World, in one file written atomically (docs/biaxial.md, checkpoints).
+#pragma once
+
+#include <array>
+#include <chrono>
+#include <cstdint>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <type_traits>
+#include <vector>
+
+#include "dem2d/archive.hpp"
+#include "dem2d/checkpoint.hpp"
+#include "interruption.hpp"
+#include "options.hpp"
+#include "pictures.hpp"
+#include "preparation.hpp"
+#include "result_set.hpp"
+#include "shearing.hpp"
+
+namespace biaxial {
+
+inline constexpr std::array<char, 8> checkpoint_magic{'B', 'I', 'A', 'X', 'I', 'A', 'L', 'C'};
+inline constexpr std::uint32_t checkpoint_version = 1;
+
+/// Who the checkpoint belongs to: read first, to rebuild the options before the World is made.
+struct RunHeader {
+  std::string run_id;
+  std::string out;                ///< absolute --out
+  std::vector<std::string> args;  ///< the command line after the program name
+  std::uint64_t resumes = 0;      ///< how many times the run was continued so far
+};
+
+/// What the outputs need of the run besides the World and the Shearing.
+struct RunState {
+  RunHeader header;
+  Preparation prep;
+  double initial_energy = 0;  ///< stored + kinetic energy when shearing began, J
+};
+
+// Members that are not trivially copyable, for dem2d's archive (one function writes and reads).
+static_assert(std::is_trivially_copyable_v<Preparation> && std::is_trivially_copyable_v<Row> &&
+                  std::is_trivially_copyable_v<dem2d::Energy>,
+              "a checkpointed struct gained a member that is not trivially copyable: give it a fields()");
+template <class A>
+void fields(A& a, RunHeader& h) {
+  a(h.run_id)(h.out)(h.args)(h.resumes);
+}
+template <class A>
+void fields(A& a, Snapshot& s) {
+  a(s.strain)(s.left)(s.right)(s.bottom)(s.top)(s.disks)(s.forces)(s.cracks);
+}
+template <class A>
+void fields(A& a, Shearing& s) {
+  a(s.rows)(s.cracks_by_mode)(s.snapshots)(s.strain_rate)(s.platen_speed)(s.inertial_number_max)(s.steps);
+  a(s.seconds)(s.cpu_seconds)(s.bond_strength_min)(s.bond_strength_max)(s.energy);
+  a(s.started)(s.h0)(s.a0)(s.next_row);
+}
+template <class A>
+void fields(A& a, RunState& r) {
+  a(r.header)(r.prep)(r.initial_energy);
+}
+
+/// Writes `path` (through path.tmp and a rename).
+template <class World>
+void save_checkpoint(const std::string& path, const RunState& run, const Shearing& shearing, const World& world) {
+  dem2d::ArchiveWriter a;
+  a(run)(shearing);
+  dem2d::save_world(a, world);
+  a.write(path, checkpoint_magic, checkpoint_version);
+}
+
+/// The header alone (throws dem2d::checkpoint_error naming the file if it is not a readable checkpoint).
+inline RunHeader read_checkpoint_header(const std::string& path) {
+  dem2d::ArchiveReader a(path, checkpoint_magic, checkpoint_version);
+  RunHeader h;
+  a(h);
+  return h;
+}
+
+/// Replaces `run`, `shearing` and `world` by the checkpoint's; `world` must be made with the run's laws.
+template <class World>
+void load_checkpoint(const std::string& path, RunState& run, Shearing& shearing, World& world) {
+  dem2d::ArchiveReader a(path, checkpoint_magic, checkpoint_version);
+  a(run)(shearing);
+  dem2d::load_world(a, world);
+  a.finish();
+  if (!shearing.started || shearing.rows.empty() || shearing.rows.size() != shearing.cracks_by_mode.size())
+    a.fail("inconsistent state: the shearing rows");
+}
+
+/// The options of the run that `given.resume` continues: its own command line and --out, with
+/// `given`'s --checkpoint-every if set.
+inline Options resumed_options(const Options& given) {
+  const std::string path = given.resume + "/" + checkpoint_name;
+  if (!std::filesystem::exists(path))
+    throw usage_error("option --resume: " + given.resume + " holds no " + checkpoint_name +
+                      " (give the folder an interrupted run named, OUT.partial-RUNID)");
+  RunHeader h;
+  try {
+    h = read_checkpoint_header(path);
+  } catch (const dem2d::checkpoint_error& e) {
+    throw usage_error(std::string("option --resume: ") + e.what());
+  }
+  std::vector<const char*> argv{"biaxial"};
+  for (const std::string& a : h.args) argv.push_back(a.c_str());
+  Options o = parse_options(int(argv.size()), argv.data());
+  o.out = h.out;
+  o.resume = given.resume;
+  if (given.checkpoint_every > 0) o.checkpoint_every = given.checkpoint_every;
+  return o;
+}
+
+/// shear()'s after-step hook: a checkpoint every `every` shearing steps (0: none) and one when SIGINT or
+/// SIGTERM came (interruption.hpp), after which it throws `interrupted` with how to continue.
+template <class World>
+class Checkpoints {
+ public:
+  Checkpoints(const ResultSet& set, const RunState& run, const World& world, const Shearing& resumed,
+              std::uint64_t every)
+      : set_(set), run_(run), world_(world), every_(every), seconds_(resumed.seconds), cpu_(resumed.cpu_seconds) {}
+
+  void operator()(Shearing& sh) const {
+    const int signal = interruption::requested();
+    if (signal == 0 && (every_ == 0 || sh.steps % every_ != 0)) return;
+    sh.seconds = seconds_ + std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    sh.cpu_seconds = cpu_ + cpu_seconds() - cpu_start_;
+    save_checkpoint(set_.file(checkpoint_name), run_, sh, world_);
+    if (signal == 0) return;
+    char at[128];
+    std::snprintf(at, sizeof at, "at axial strain %.4g %% (shearing step %llu)", 100 * sh.rows.back().axial_strain,
+                  static_cast<unsigned long long>(sh.steps));
+    throw interrupted(signal, std::string("interrupted by ") + interruption::name(signal) + " " + at +
+                                  "; checkpoint written, " + set_.out() +
+                                  " is as it was. Continue with: biaxial "
+                                  "--resume " +
+                                  set_.dir());
+  }
+
+ private:
+  const ResultSet& set_;
+  const RunState& run_;
+  const World& world_;
+  std::uint64_t every_;
+  double seconds_, cpu_;
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+  double cpu_start_ = cpu_seconds();
+};
+
+}  // namespace biaxial
