@@ -178,6 +178,7 @@ int run(const Options& o) {
   for (const std::string& d : set.interrupted_runs())
     progress.note("an interrupted run's folder is left beside: continue it with --resume " + d + ", or remove it");
   interruption::arm(set.out(), resuming ? "" : set.dir());
+  if (resuming) interruption::defer();  // its checkpoint is there to resume again
   RunState state{{set.run_id(), set.out(), o.command_line, 0}, {}, 0};
   Shearing resumed;
   if (resuming) {

@@ -188,6 +188,8 @@ def result_set(exe, work):
     rc, err = run(exe, *QUICK, "--out", mine)
     check(rc == 2 and "notes.txt" in err and f"{mine} is kept" in err, f"foreign folder: status {rc}: {err}")
     check(files(mine) == ["notes.txt"], f"foreign folder changed: {files(mine)}")
+    rc, err = run(exe, *QUICK, "--out", os.path.join(mine, "notes.txt"))
+    check(rc == 2 and "notes.txt is kept, as it is not a folder" in err, f"--out a file: status {rc}: {err}")
 
     # SIGINT before the shearing: nothing to resume, the set as it was, the run's folder gone.
     before = open(os.path.join(out, "summary.json"), "rb").read()

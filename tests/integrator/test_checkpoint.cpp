@@ -2,6 +2,7 @@
 
 #include <catch2/catch.hpp>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <string>
 
@@ -33,7 +34,10 @@ World squeezed() {
   return world;
 }
 
-std::string temp_path(const char* name) { return "dem2d_checkpoint_" + std::to_string(getpid()) + "_" + name; }
+std::string temp_path(const char* name) {
+  return (std::filesystem::temp_directory_path() / ("dem2d_checkpoint_" + std::to_string(getpid()) + "_" + name))
+      .string();
+}
 
 void save(const World& w, const std::string& path) {
   dem2d::ArchiveWriter a;

@@ -136,7 +136,9 @@ class ArchiveReader {
   ArchiveReader& operator()(std::vector<X>& v) {
     std::uint64_t n = 0;
     (*this)(n);
-    if (n > (bytes_.size() - at_) / (sizeof(X) > 0 ? sizeof(X) : 1)) fail("a count beyond the end of the file");
+    // Each element takes at least sizeof(X) bytes if stored whole, and at least one otherwise.
+    constexpr std::size_t least = std::is_trivially_copyable_v<X> ? sizeof(X) : 1;
+    if (n > (bytes_.size() - at_) / least) fail("a count beyond the end of the file");
     v.resize(std::size_t(n));
     if constexpr (std::is_trivially_copyable_v<X>) {
       take(v.data(), v.size() * sizeof(X), "an array");
