@@ -93,10 +93,10 @@ def stamped(folder):
     return run_id
 
 
-def interrupted(exe, out, sig, extra=()):
+def interrupted(exe, out, sig):
     """Starts a checkpointing run into `out`, sends `sig` once its first checkpoint exists; returns the
     process's status, stderr and its folder."""
-    p = start(exe, *QUICK, "--checkpoint-every", "300", "--out", out, *extra)
+    p = start(exe, *QUICK, "--checkpoint-every", "100", "--out", out)
     checkpoint = wait_for(os.path.join(partial_of(out), "checkpoint.bin"), p)
     if not check(checkpoint is not None, f"{out}: no checkpoint appeared"):
         p.kill()
@@ -140,7 +140,7 @@ def result_set(exe, work):
     check("microcracks_04.svg" in old, "the first run has no 4 % picture")
 
     # A second run into the same folder while the first writes it: refused, named, status 4.
-    p = start(exe, *QUICK, "--checkpoint-every", "200", "--out", out)
+    p = start(exe, "--quick", "--checkpoint-every", "200", "--out", out)  # to 15 %: it is killed long before
     if wait_for(os.path.join(partial_of(out), "checkpoint.bin"), p) is None:
         check(False, "the writing run made no checkpoint")
         p.kill()
