@@ -33,6 +33,12 @@ struct RunHeader {
   std::uint64_t resumes = 0;      ///< how many times the run was continued so far
 };
 
+/// The sizes of the structs stored whole: a checkpoint of a build where one differs is refused.
+struct RunLayout {
+  std::uint64_t preparation = sizeof(Preparation), row = sizeof(Row), energy = sizeof(dem2d::Energy);
+  std::uint64_t disk = sizeof(Snapshot::Disk), force = sizeof(Snapshot::Force), crack = sizeof(Snapshot::Crack);
+};
+
 /// What the outputs need of the run besides the World and the Shearing.
 struct RunState {
   RunHeader header;
@@ -60,14 +66,14 @@ void fields(A& a, Shearing& s) {
 }
 template <class A>
 void fields(A& a, RunState& r) {
-  a(r.header)(r.prep)(r.initial_energy);
+  a(r.prep)(r.initial_energy);
 }
 
 /// Writes `path` (through path.tmp and a rename).
 template <class World>
 void save_checkpoint(const std::string& path, const RunState& run, const Shearing& shearing, const World& world) {
   dem2d::ArchiveWriter a;
-  a(run)(shearing);
+  a(run.header)(RunLayout{})(run)(shearing);
   dem2d::save_world(a, world);
   a.write(path, checkpoint_magic, checkpoint_version);
 }
@@ -84,6 +90,14 @@ inline RunHeader read_checkpoint_header(const std::string& path) {
 template <class World>
 void load_checkpoint(const std::string& path, RunState& run, Shearing& shearing, World& world) {
   dem2d::ArchiveReader a(path, checkpoint_magic, checkpoint_version);
+  RunLayout recorded;
+  const RunLayout here;
+  a(run.header)(recorded);
+  a.expect(recorded.preparation, here.preparation, "sizeof Preparation");
+  a.expect(recorded.row, here.row, "sizeof Row");
+  a.expect(recorded.energy, here.energy, "sizeof dem2d::Energy");
+  a.expect(recorded.disk + recorded.force + recorded.crack, here.disk + here.force + here.crack,
+           "sizeof a snapshot's disk, force and crack");
   a(run)(shearing);
   dem2d::load_world(a, world);
   a.finish();

@@ -23,13 +23,14 @@ namespace detail {
 inline volatile std::sig_atomic_t requested = 0;
 inline volatile std::sig_atomic_t deferred = 0;  ///< 1 once the shearing (which checkpoints) has begun
 inline char message[4096] = {};
+inline std::size_t message_length = 0;
 inline char empty_folder[4096] = {};
 
 extern "C" inline void handle(int s) {
   requested = s;
   if (deferred) return;
   // Preparation: nothing is written yet; only async-signal-safe calls here.
-  const ssize_t ignored = ::write(STDERR_FILENO, message, std::strlen(message));
+  const ssize_t ignored = ::write(STDERR_FILENO, message, message_length);
   (void)ignored;
   if (empty_folder[0] != '\0') ::rmdir(empty_folder);
   ::_exit(128 + s);
@@ -46,6 +47,7 @@ inline void copy(char* to, std::size_t size, const std::string& from) {
 inline void arm(const std::string& out, const std::string& folder) {
   detail::copy(detail::message, sizeof detail::message,
                "biaxial: interrupted before the shearing: nothing to resume; " + out + " is as it was\n");
+  detail::message_length = std::strlen(detail::message);
   detail::copy(detail::empty_folder, sizeof detail::empty_folder, folder);
   struct sigaction a {};
   a.sa_handler = detail::handle;
