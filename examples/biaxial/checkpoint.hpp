@@ -65,7 +65,7 @@ void fields(A& a, Shearing& s) {
   a(s.started)(s.h0)(s.a0)(s.next_row);
 }
 template <class A>
-void fields(A& a, RunState& r) {
+void fields(A& a, RunState& r) {  // the header goes first, on its own (read_checkpoint_header)
   a(r.prep)(r.initial_energy);
 }
 
