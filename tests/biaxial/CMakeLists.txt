@@ -28,9 +28,25 @@ if(TARGET biaxial)
              COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:biaxial> "-DARGS=${option};${value}" -DNAMED=${named}
                      -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_usage_error.cmake)
   endforeach()
+  # Interruptions (interruptions.py): resumed runs equal one never stopped; the result set is complete or absent.
+  foreach(mode resume result-set)
+    add_test(NAME biaxial.interruptions.${mode}
+             COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/interruptions.py ${mode} $<TARGET_FILE:biaxial>
+                     ${CMAKE_CURRENT_BINARY_DIR}/interruptions_${mode})
+    set_tests_properties(biaxial.interruptions.${mode} PROPERTIES TIMEOUT 300)
+  endforeach()
   # An unstable run (forced past the stable step) fails its own check: exit 3, its outputs kept.
   add_test(NAME biaxial.self_check.unstable
            COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:biaxial> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/unstable
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_self_check_failure.cmake)
   set_tests_properties(biaxial.self_check.unstable PROPERTIES TIMEOUT 300)
 endif()
+
+# The numbers of docs/biaxial.md are filled from the committed default run (examples/biaxial/fill_docs.py).
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+set(fill_docs ${PROJECT_SOURCE_DIR}/examples/biaxial/fill_docs.py)
+add_test(NAME biaxial.docs.numbers
+         COMMAND Python3::Interpreter ${fill_docs} --check ${PROJECT_SOURCE_DIR}/docs/img/biaxial/summary.json
+                 ${PROJECT_SOURCE_DIR}/docs/biaxial.md)
+add_test(NAME biaxial.docs.fill_docs COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/test_fill_docs.py
+                                             ${fill_docs} ${CMAKE_CURRENT_BINARY_DIR}/fill_docs)
