@@ -3,7 +3,8 @@
 // Built on the reference integrator examples/dem2d (dem2d::World). What this program adds on
 // top of it, in its own headers: the Fujian-sand grading (grading.hpp), random placement
 // (placement.hpp), the box and its measurements (sample_box.hpp), the stages (preparation.hpp,
-// shearing.hpp), the outputs (report.hpp, plot.hpp, pictures.hpp, svg.hpp) and progress.
+// shearing.hpp), the outputs (report.hpp, plot.hpp, pictures.hpp, svg.hpp), progress, and what
+// keeps a run whole when it is stopped (result_set.hpp, checkpoint.hpp, interruption.hpp).
 //
 // What the integrator could add for this program (worked around here):
 // - The laws are fixed when a World is made, so the frictionless radius expansion runs in a second
@@ -19,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "checkpoint.hpp"
 #include "conventions.hpp"
 #include "dem2d/world.hpp"
 #include "lammps_export.hpp"
@@ -30,6 +32,7 @@
 #include "preparation.hpp"
 #include "progress.hpp"
 #include "report.hpp"
+#include "result_set.hpp"
 #include "shearing.hpp"
 
 namespace biaxial {
@@ -173,9 +176,22 @@ int run(const Options& o) {
   using WallLaw = dem2d::FrictionlessWall<T>;
   const Law law = make_law<Law>(p, o);  // before the wall's law, which reads the same K_n
   dem2d::World<Law, WallLaw, Ledger> world(law, WallLaw(wall_parameters), settings);
-  std::filesystem::create_directories(o.out);  // only once every parameter is valid
-
-  const Preparation prep = prepare(world, o, diameters, progress);
+  // Only once every parameter is valid: the run's folder, or the interrupted one it continues.
+  const bool resuming = !o.resume.empty();
+  ResultSet set(o.out, resuming ? read_checkpoint_header(o.resume + "/" + checkpoint_name).run_id : "", o.resume);
+  for (const std::string& d : set.interrupted_runs())
+    progress.note("an interrupted run's folder is left beside: continue it with --resume " + d + ", or remove it");
+  interruption::arm(set.out(), resuming ? "" : set.dir());
+  if (resuming) interruption::defer();  // its checkpoint is there to resume again
+  RunState state{{set.run_id(), set.out(), o.command_line, 0}, {}, 0};
+  Shearing resumed;
+  if (resuming) {
+    load_checkpoint(set.file(checkpoint_name), state, resumed, world);
+    ++state.header.resumes;
+  } else {
+    state.prep = prepare(world, o, diameters, progress);
+  }
+  const Preparation& prep = state.prep;
   progress.note("prepared: " + std::to_string(world.particles().size()) + " disks, " + std::to_string(prep.bonded) +
                 " bonds, porosity " + std::to_string(prep.porosity) + ", coordination " +
                 std::to_string(prep.coordination) + ", " + std::to_string(prep.grown) + " floating disks grown, " +
@@ -183,8 +199,11 @@ int run(const Options& o) {
   // Shearing's own step, when --prepare-dt-fraction set another for the preparation (same critical step).
   const double shearing_dt = prep.dt * (o.dt_fraction / o.preparation_dt_fraction());
   if (o.prepare_dt_fraction > 0) world.settings().time_step = T(shearing_dt);
-  const double initial_energy = world.energy().strain + world.energy().kinetic;
-  const LammpsSample sample = o.export_lammps.empty() ? LammpsSample{} : LammpsSample::of(world);
+  if (!resuming) state.initial_energy = world.energy().strain + world.energy().kinetic;
+  const double initial_energy = state.initial_energy;
+  // The sample for LAMMPS as it was before shearing: only a run from its start has it.
+  const bool exporting = !o.export_lammps.empty() && !resuming;
+  const LammpsSample sample = exporting ? LammpsSample::of(world) : LammpsSample{};
 
   const auto eq12 = o.eq12 == Eq12Form::cancelled ? mc::Eq12Strength<T>::cancelled() : mc::Eq12Strength<T>();
   const HeldEq12<T> held;
@@ -193,17 +212,20 @@ int run(const Options& o) {
   const auto strength = [&](T strain) {
     return !nonlinear ? constant(strain) : o.eq12 == Eq12Form::held ? held(strain) : eq12(strain);
   };
-  const Shearing sh = shear(world, o, 2 * prep.mean_radius, Sand::density, strength, progress);
+  interruption::defer();  // a signal from here on: a checkpoint, then exit
+  const Checkpoints<decltype(world)> checkpoints(set, state, world, resumed, o.checkpoint_every);
+  const Shearing sh =
+      shear(world, o, 2 * prep.mean_radius, Sand::density, strength, progress, std::move(resumed), checkpoints);
 
-  // Outputs.
-  write_csv(o.out + "/stress_strain.csv", sh.rows);
+  // Outputs, into the run's folder; summary.json last (ResultSet::commit).
+  write_csv(set.file("stress_strain.csv"), sh.rows);
   for (const Snapshot& s : sh.snapshots) {
     const std::string tag = percent_tag(s.strain);
-    write_force_chains(s, o.out + "/force_chains_" + tag + ".svg");
-    write_microcracks(s, o.out + "/microcracks_" + tag + ".svg");
+    write_force_chains(s, set.file("force_chains_" + tag + ".svg"));
+    write_microcracks(s, set.file("microcracks_" + tag + ".svg"));
   }
-  write_plots(sh, initial_energy, o.out);
-  if (!o.export_lammps.empty()) {
+  write_plots(sh, initial_energy, set.dir());
+  if (exporting) {
     const auto& servo = world.walls()[left].servo;
     write_lammps_sample(o.export_lammps, sample,
                         {o.rolling, double(p.kn), double(p.ks), double(p.mu), double(p.shear_strength), double(p.width),
@@ -265,6 +287,7 @@ int run(const Options& o) {
   parameters.add("quick", o.quick).add("strain_end", o.strain_end).add("inertial_number_target", o.inertial_number);
 
   Json summary;
+  summary.add("run_id", set.run_id()).add("resumes", (unsigned long long)state.header.resumes);
   summary.add("particles", long(particles)).add("particles_generated", prep.generated);
   summary.add("floating", prep.floating).add("floating_grown", prep.grown).add("floating_growth_max", prep.growth_max);
   summary.add("floating_removed", prep.removed)
@@ -299,14 +322,14 @@ int run(const Options& o) {
   summary.add("ns_per_particle_step_cpu", sh.cpu_seconds * 1e9 / particle_steps);
   summary.add("peak_rss_mb", peak_rss_mb());
   summary.add("grading", grading).add("parameters", parameters);
-  summary.write(o.out + "/summary.json");
+  set.commit(summary.str());
   progress.note("done in " + std::to_string(int(wall_seconds)) + " s: peak " +
                 std::to_string(sh.rows[peak].deviatoric_stress_mpa) + " MPa at " +
                 std::to_string(100 * sh.rows[peak].axial_strain) + " %, " + std::to_string(last.microcracks) +
-                " microcracks; outputs in " + o.out);
+                " microcracks; outputs in " + set.out());
   const std::string problem = self_check(sh, e, o.ledger);
   if (problem.empty()) return 0;
-  std::fprintf(stderr, "biaxial: self-check failed: %s; outputs kept in %s\n", problem.c_str(), o.out.c_str());
+  std::fprintf(stderr, "biaxial: self-check failed: %s; outputs kept in %s\n", problem.c_str(), set.out().c_str());
   return 3;
 }
 
@@ -329,6 +352,7 @@ int main(int argc, char** argv) {
   biaxial::Options o;
   try {
     o = biaxial::parse_options(argc, argv);
+    if (!o.resume.empty() && !o.help) o = biaxial::resumed_options(o);
   } catch (const biaxial::usage_error& e) {
     std::fprintf(stderr, "biaxial: %s\n%s", e.what(), biaxial::usage_text().c_str());
     return 2;
@@ -345,9 +369,15 @@ int main(int argc, char** argv) {
   } catch (const microcontact::invalid_parameter& e) {
     std::fprintf(stderr, "biaxial: %s\n", e.what());
     return 2;
+  } catch (const biaxial::busy_error& e) {
+    std::fprintf(stderr, "biaxial: %s\n", e.what());
+    return 4;
+  } catch (const biaxial::interrupted& e) {
+    std::fprintf(stderr, "biaxial: %s\n", e.what());
+    return 128 + e.signal;
   } catch (const biaxial::preparation_error& e) {
     std::fprintf(stderr, "biaxial: preparation failed, nothing sheared: %s\n", e.what());
-    return 4;
+    return 5;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "biaxial: error: %s\n", e.what());
     return 1;

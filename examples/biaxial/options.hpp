@@ -1,6 +1,7 @@
 /// @brief Command-line options of the biaxial example, validated at the boundary (docs/biaxial.md).
 #pragma once
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdint>
@@ -52,6 +53,9 @@ struct Options {
   double porosity = 0.16;                    ///< porosity the nominal disk sizes are scaled to (2D)
   std::uint64_t confinement_steps = 400000;  ///< step budget of each servo stage of the preparation
   bool force = false;                        ///< --force: accept a time-step fraction beyond stable_dt_fraction
+  std::uint64_t checkpoint_every = 0;        ///< shearing steps between checkpoints; 0: none (checkpoint.hpp)
+  std::string resume;                        ///< an interrupted run's folder to continue (result_set.hpp)
+  std::vector<std::string> command_line;     ///< the arguments after the program name, kept in checkpoints
   bool help = false;
 
   std::string export_lammps;  ///< --export-lammps DIR: the prepared sample for LAMMPS (lammps_export.hpp); "" = none
@@ -83,7 +87,8 @@ inline std::string usage_text() {
          "               [--inertial-number X (default " +
          detail::shortest(Options{}.inertial_number) +
          ")] [--damping X] [--confining MPA] [--porosity X] [--force]\n"
-         "               [--confinement-steps N] [--export-lammps DIR]\n"
+         "               [--confinement-steps N] [--export-lammps DIR] [--checkpoint-every STEPS]\n"
+         "       biaxial --resume DIR [--checkpoint-every STEPS]\n"
          "The paper's biaxial test (An et al. 2018, section 2.4); see docs/biaxial.md.\n";
 }
 
@@ -115,7 +120,9 @@ E parse_choice(const std::string& option, const std::string& text, std::initiali
 /// `--quick` sets 1000 particles unless --particles is given.
 inline Options parse_options(int argc, const char* const* argv) {
   Options o;
+  o.command_line.assign(argv + std::min(argc, 1), argv + argc);
   bool particles_given = false;
+  std::string run_option;  // one that --resume does not take
   for (int i = 1; i < argc; ++i) {
     const std::string option = argv[i];
     const auto value = [&]() -> std::string {
@@ -129,6 +136,7 @@ inline Options parse_options(int argc, const char* const* argv) {
       return v;
     };
     using detail::parse_choice;
+    if (option != "--resume" && option != "--checkpoint-every" && run_option.empty()) run_option = option;
     if (option == "--help" || option == "-h") {
       o.help = true;
     } else if (option == "--quick") {
@@ -203,10 +211,21 @@ inline Options parse_options(int argc, const char* const* argv) {
     } else if (option == "--export-lammps") {
       o.export_lammps = value();
       detail::require(!o.export_lammps.empty(), option, o.export_lammps, "a directory name");
+    } else if (option == "--checkpoint-every") {
+      o.checkpoint_every = std::uint64_t(number("an integer in [1, 1e12] (shearing steps)",
+                                                [](double v) { return v >= 1 && v <= 1e12 && v == std::floor(v); }));
+    } else if (option == "--resume") {
+      o.resume = value();
+      detail::require(!o.resume.empty(), option, o.resume, "a directory name");
     } else {
       throw usage_error("unknown option '" + option + "'");
     }
   }
+  if (!o.resume.empty() && !run_option.empty() && !o.help)
+    throw usage_error(
+        "option --resume takes no other option but --checkpoint-every (the run's own are in its "
+        "checkpoint), not " +
+        run_option);
   if (o.quick && !particles_given) o.particles = 1000;
   if (!o.export_lammps.empty() && o.eq12 != Eq12Form::printed)
     throw usage_error(

@@ -59,7 +59,7 @@ struct Preparation {
   bool confined = false;                ///< the confinement met its tolerance
 };
 
-/// A preparation that did not reach its target: main() exits with status 4 and shears nothing.
+/// A preparation that did not reach its target: main() exits with status 5 and shears nothing.
 struct preparation_error : std::runtime_error {
   using std::runtime_error::runtime_error;
 };

@@ -38,6 +38,7 @@ def study_runs(seeds):
     runs["particle_stiffness_s1"] = ["--seed", "1", "--stiffness", "particle", "--strain-end", "0.06"]
     runs["eta1.5_holds_kn_s1"] = ["--seed", "1", "--eta", "1.5", "--eta-holds", "kn", "--strain-end", "0.06"]
     runs["particles_auto_s1"] = ["--seed", "1", "--particles", "auto", "--strain-end", "0.06"]
+    runs["particles_3000_s1"] = ["--seed", "1", "--particles", "3000", "--strain-end", "0.06"]
     runs["eq12_cancelled_s1"] = ["--seed", "1", "--eq12", "cancelled"]
     runs["eq12_held_s1"] = ["--seed", "1", "--eq12", "held"]
     return runs
@@ -264,8 +265,8 @@ def sign(v, tolerance=0.0):
     return 0 if abs(v) <= tolerance else (1 if v > 0 else -1)
 
 
-def fmt(m, sd, digits=3):
-    return f"{m:.{digits}g} ± {sd:.2g}"
+def fmt(m, sd):
+    return f"{m:.0f} ± {sd:.0f}" if abs(m) >= 100 else f"{m:.3g} ± {sd:.2g}"
 
 
 def main():
@@ -294,6 +295,7 @@ def main():
             print(f"reproduce.py: {name} {'ran in %.0f s' % took if took else 'already there'}", file=sys.stderr)
     wall = time.time() - start
     data = {k: load(o.out, k) for k in runs}
+    seconds = {k: d["summary"]["wall_seconds"] for k, d in data.items()}  # each run's own, reused or not
     write_docs(o, data, wall, seconds, inertial)
 
 
@@ -344,22 +346,36 @@ def write_docs(o, data, wall, seconds, inertial):
         rows.append((what, f"{paper:g} {unit}", f"{fmt(mean, sd)} {unit}", v, cause if v == "wrong" else ""))
 
     def trend_row(what, paper_text, paper_sign, low, high, f, tolerance, cause=""):
-        a, b = m(low, f)[0], m(high, f)[0]
+        (a, sa), (b, sb) = m(low, f), m(high, f)
         change = b / a - 1 if a else float("nan")
         v = verdict_trend(sign(change, tolerance), paper_sign)
+        # A change smaller than twice the standard error of the difference of the means is not established.
+        noise = 2 * math.sqrt((sa * sa + sb * sb) / len(low))
+        if paper_sign == 0 and abs(b - a) < noise:
+            v = "trend right"
+        elif v == "wrong" and abs(b - a) < noise:
+            cause = (f"not established: the change, {b - a:+.3g}, is within twice the standard error of the "
+                     f"difference over the seeds ({noise:.2g})")
         rows.append((what, paper_text, f"{change * 100:+.1f} %", v, cause if v == "wrong" else ""))
 
-    dense = ("the sample: all contacts bonded in a dense packing (coordination %.2f) of %d disks; the peak "
-             "scales with the bonds per unit length, and the paper gives neither its disk count nor its density" %
-             (m(base, lambda r: r["summary"]["coordination_number"])[0], base[0]["summary"]["particles"]))
+    n_half, n_base = data["particles_3000_s1"], data["base_s1"]
+    dense = ("the number of disks, which the paper does not give: bonds have fixed strengths, so the peak grows "
+             "with the bonds per unit length (seed 1: %.1f MPa with %d disks, %.1f MPa with %d; %.2f contacts a "
+             "disk, all bonded)" % (peak(n_half), n_half["summary"]["particles_generated"], peak(n_base),
+                                    n_base["summary"]["particles_generated"],
+                                    n_base["summary"]["coordination_number"]))
     value_row("peak deviatoric stress, eta 1, mu 0.3 (Fig. 17)", 6.7, base, peak, "MPa", dense)
     value_row("peak deviatoric stress, eta 1.5 (Fig. 17)", 8.5, eta["1.5"], peak, "MPa", dense)
     value_row("peak deviatoric stress, mu 0.1 (Fig. 18)", 6.2, mu["0.1"], peak, "MPa", dense)
     value_row("peak deviatoric stress, mu 0.5 (Fig. 18)", 6.9, mu["0.5"], peak, "MPa", dense)
     trend_row("peak against eta, 1 to 1.5", "+27 %", 1, base, eta["1.5"], peak, 0.02,
-              "K_s held: a larger K_n stiffens the normal springs, but the peak is set by bond strengths")
+              "the peak is set by the bonds' fixed strengths more than by K_n (seed 1, eta 1.5: %.2f MPa holding "
+              "K_s, %.2f MPa holding K_n)" % (peak(data["eta1.5_s1"]), peak(data["eta1.5_holds_kn_s1"])))
+    intact = m(base, lambda r: 1 - at_strain(r, "microcracks", peak_strain(r)) /
+               r["summary"]["contacts_bonded_initial"])[0]
     trend_row("peak against mu, 0.1 to 0.5", "+11 %", 1, mu["0.1"], mu["0.5"], peak, 0.02,
-              "friction acts only on contacts whose bond broke; before the peak nearly all are bonded")
+              "mu acts only where a bond has broken (Eq. 2: a bond holds F_s up to R_tb, whatever mu), and at the "
+              "peak %.1f %% of the bonds are intact" % (100 * intact))
     trend_row("sample stiffness against eta, 1 to 1.5 (modulus at 0.5 %)", "rises", 1, base, eta["1.5"], modulus,
               0.02)
     trend_row("residual stress against eta, 1 to 1.5", "little change", 0, base, eta["1.5"], residual, 0.10)
@@ -410,11 +426,13 @@ def write_docs(o, data, wall, seconds, inertial):
     b1, half = data["base_s1"], data["halfrate_s1"]
     rate_peak = peak(half) / peak(b1) - 1
     rate_cracks = cracks("04")(half) / cracks("04")(b1) - 1
-    conventions = [("default (contact stiffness, K_s held, 6000 disks, Eq. 12 printed)", b1),
+    conventions = [(f"default (contact stiffness, K_s held, {b1['summary']['particles_generated']} disks, Eq. 12 "
+                    "printed)", b1),
                    ("`--stiffness particle` (Table 3's k per particle: K = k/2)", data["particle_stiffness_s1"]),
                    ("`--eta 1.5 --eta-holds kn` (K_n held, K_s = K_n/1.5)", data["eta1.5_holds_kn_s1"]),
                    ("`--eta 1.5` (K_s held, the default)", data["eta1.5_s1"]),
                    ("`--particles auto` (from the grading at d_max = 1 mm)", data["particles_auto_s1"]),
+                   ("`--particles 3000`", data["particles_3000_s1"]),
                    ("`--eq12 cancelled`", data["eq12_cancelled_s1"]),
                    ("`--eq12 held`", data["eq12_held_s1"])]
 
@@ -431,9 +449,9 @@ def write_docs(o, data, wall, seconds, inertial):
         "their inconsistencies are in [paper.md](paper.md#5-the-biaxial-test-of-section-24-and-the-papers-numbers).")
     add("")
     add(f"One command regenerates this page, its figures and the runs behind them: `./examples/reproduction/run.sh` "
-        f"({len(data)} runs, {o.jobs} at a time; this time {wall / 60:.1f} min of wall time, the runs "
-        f"{sum(seconds.values()) / 60:.1f} min together; a run already in `out/reproduction/` with the same "
-        "arguments is reused).")
+        f"({len(data)} runs, {o.jobs} at a time; this invocation took {wall / 60:.1f} min of wall time, and the "
+        f"runs' own wall times add up to {sum(seconds.values()) / 60:.1f} min, {sum(seconds.values()) / 60 / o.jobs:.1f} "
+        f"min per job; a run already in `out/reproduction/` with the same arguments is reused).")
     add("")
     add("Verdicts: *within 10 %* for a number; *trend right* when the sign of a change is the paper's (a change "
         "below the row's tolerance counts as none); *wrong* otherwise, with the measured cause.")
