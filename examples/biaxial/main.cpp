@@ -189,7 +189,12 @@ int run(const Options& o) {
     load_checkpoint(set.file(checkpoint_name), state, resumed, world);
     ++state.header.resumes;
   } else {
-    state.prep = prepare(world, o, diameters, progress);
+    try {
+      state.prep = prepare(world, o, diameters, progress);
+    } catch (const preparation_error&) {
+      set.abandon();  // nothing sheared, nothing to resume
+      throw;
+    }
   }
   const Preparation& prep = state.prep;
   progress.note("prepared: " + std::to_string(world.particles().size()) + " disks, " + std::to_string(prep.bonded) +

@@ -121,6 +121,12 @@ class ResultSet {
   const std::string& dir() const noexcept { return dir_; }
   std::string file(const std::string& name) const { return dir_ + "/" + name; }
 
+  /// Removes the folder being written (a new run that stops before it has anything to keep).
+  void abandon() {
+    std::error_code ignored;
+    std::filesystem::remove_all(dir_, ignored);
+  }
+
   /// Folders of earlier interrupted runs into OUT, left beside it (they can be resumed).
   std::vector<std::string> interrupted_runs() const {
     namespace fs = std::filesystem;

@@ -78,7 +78,7 @@ def load(out, name):
     with open(os.path.join(folder, "summary.json")) as f:
         s = json.load(f)
     with open(os.path.join(folder, "stress_strain.csv")) as f:
-        rows = list(csv.DictReader(f))
+        rows = list(csv.DictReader(line for line in f if not line.startswith("#")))  # skips the run id line
     table = {k: [float(r[k]) for r in rows] for k in rows[0]}
     e0 = s["energies_final_j"]["e_initial"]
     # Eq. 18, the paper's bond energy: E_b = E_w + E_0 - E_s - E_f - E_r - E_k.

@@ -5,6 +5,7 @@ target_link_libraries(biaxial_unit_tests PRIVATE microcontact::microcontact micr
 catch_discover_tests(biaxial_unit_tests PROPERTIES FAIL_REGULAR_EXPRESSION "No tests ran")
 
 if(TARGET biaxial)
+  set(expect_failure ${CMAKE_CURRENT_SOURCE_DIR}/expect_failure.cmake)
   find_package(Python3 REQUIRED COMPONENTS Interpreter)
   set(quick_out ${CMAKE_CURRENT_BINARY_DIR}/quick)
   # Runs the whole test on a small sample, then checks its files (check_outputs.py).
@@ -25,8 +26,8 @@ if(TARGET biaxial)
     list(GET case 2 named)
     string(REGEX REPLACE "[^a-z0-9]" "" id "${option}${value}")
     add_test(NAME biaxial.bad_option.${id}
-             COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:biaxial> "-DARGS=${option};${value}" -DNAMED=${named}
-                     -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_usage_error.cmake)
+             COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:biaxial> "-DARGS=${option};${value}" -DSTATUS=2
+                     -DMESSAGE=${named} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/never -P ${expect_failure})
   endforeach()
   # The prepared sample (floating disks grown, confinement converged) over seeds, mu and eta.
   foreach(case "seed1;--seed;1" "seed2;--seed;2" "mu01;--mu;0.1" "mu05_seed3;--mu;0.5;--seed;3" "eta15;--eta;1.5")
@@ -37,9 +38,11 @@ if(TARGET biaxial)
     set_tests_properties(biaxial.preparation.${id} PROPERTIES TIMEOUT 300)
   endforeach()
   # A confinement that does not converge stops the run: exit 5, a message, nothing sheared.
+  # (No damping and one window: the unbalanced-force ratio cannot fall below 1 % in it.)
   add_test(NAME biaxial.preparation.not_converged
-           COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:biaxial> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/not_converged
-                   -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_preparation_failure.cmake)
+           COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:biaxial> "-DARGS=--quick;--damping;0;--confinement-steps;2000"
+                   -DSTATUS=5 "-DMESSAGE=biaxial: preparation failed, nothing sheared: the confinement did not converge in 2000 steps"
+                   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/not_converged -P ${expect_failure})
   # Interruptions (interruptions.py): resumed runs equal one never stopped; the result set is complete or absent.
   foreach(mode resume result-set)
     add_test(NAME biaxial.interruptions.${mode}
@@ -49,8 +52,10 @@ if(TARGET biaxial)
   endforeach()
   # An unstable run (forced past the stable step) fails its own check: exit 3, its outputs kept.
   add_test(NAME biaxial.self_check.unstable
-           COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:biaxial> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/unstable
-                   -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_self_check_failure.cmake)
+           COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:biaxial>
+                   "-DARGS=--prepare-dt-fraction;0.2;--dt-fraction;1;--force;--particles;200;--strain-end;0.01"
+                   -DSTATUS=3 "-DMESSAGE=biaxial: self-check failed: " -DKEPT=summary.json
+                   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/unstable -P ${expect_failure})
   set_tests_properties(biaxial.self_check.unstable PROPERTIES TIMEOUT 300)
 endif()
 

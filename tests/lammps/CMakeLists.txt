@@ -13,8 +13,8 @@ if(TARGET biaxial)
   # --export-lammps refuses what pair_style microcontact cannot do: exit status 2, the option named.
   add_test(NAME lammps_biaxial_export_bad_option
            COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:biaxial> "-DARGS=--eq12;cancelled;--export-lammps;never"
-                   "-DNAMED=option --export-lammps: pair_style microcontact has Eq. 12 as printed only"
-                   -P ${PROJECT_SOURCE_DIR}/tests/biaxial/expect_usage_error.cmake)
+                   -DSTATUS=2 "-DMESSAGE=option --export-lammps: pair_style microcontact has Eq. 12 as printed only"
+                   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/never -P ${PROJECT_SOURCE_DIR}/tests/biaxial/expect_failure.cmake)
   set_tests_properties(lammps_biaxial_export_bad_option PROPERTIES LABELS lammps)
 else()
   message(STATUS "tests/lammps: no examples/biaxial target, the lammps_biaxial tests left out")

@@ -21,7 +21,8 @@ PEAK = 0.03  # measured 0.9 %
 
 
 def load(path):
-    rows = [{k: float(v) for k, v in r.items()} for r in csv.DictReader(open(path))]
+    with open(path) as f:  # examples/biaxial's table starts with a "# run_id" line
+        rows = [{k: float(v) for k, v in r.items()} for r in csv.DictReader(l for l in f if not l.startswith("#"))]
     if len(rows) < 2:
         sys.exit(f"{path}: fewer than two rows")
     return rows
