@@ -59,11 +59,13 @@ if(TARGET biaxial)
   set_tests_properties(biaxial.self_check.unstable PROPERTIES TIMEOUT 300)
 endif()
 
-# The numbers of docs/biaxial.md are filled from the committed default run (examples/biaxial/fill_docs.py).
+# The numbers of docs/biaxial.md and performance.md are filled from the committed default run (examples/biaxial/fill_docs.py).
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 set(fill_docs ${PROJECT_SOURCE_DIR}/examples/biaxial/fill_docs.py)
-add_test(NAME biaxial.docs.numbers
-         COMMAND Python3::Interpreter ${fill_docs} --check ${PROJECT_SOURCE_DIR}/docs/img/biaxial/summary.json
-                 ${PROJECT_SOURCE_DIR}/docs/biaxial.md)
+foreach(page biaxial performance)
+  add_test(NAME biaxial.docs.numbers.${page}
+           COMMAND Python3::Interpreter ${fill_docs} --check ${PROJECT_SOURCE_DIR}/docs/img/biaxial/summary.json
+                   ${PROJECT_SOURCE_DIR}/docs/${page}.md)
+endforeach()
 add_test(NAME biaxial.docs.fill_docs COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/test_fill_docs.py
                                              ${fill_docs} ${CMAKE_CURRENT_BINARY_DIR}/fill_docs)
