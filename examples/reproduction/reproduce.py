@@ -144,13 +144,25 @@ def stats(values):
 COLOURS = ["#1b3a8c", "#d62728", "#2ca02c", "#ff7f0e", "#9467bd", "#8c564b", "#17becf"]
 
 
+def nice_range(lo, hi):
+    """An axis from lo to hi widened to multiples of a step of 1, 2 or 5 times a power of ten (about 5 steps)."""
+    span = hi - lo or abs(hi) or 1.0
+    raw = span / 5
+    power = 10 ** math.floor(math.log10(raw))
+    step = next(m * power for m in (1, 2, 5, 10) if m * power >= raw)
+    return math.floor(lo / step) * step, math.ceil(hi / step) * step, step
+
+
 def svg_plot(path, title, xlabel, ylabel, series, xscale=100.0, marks=()):
     """series: (label, colour, x, y_mean, y_low, y_high or None, dash). x scaled by xscale (strain to %)."""
     w, h, left, right, top, bottom = 720, 440, 70, 190, 40, 50
     xs = [v * xscale for s in series for v in s[2]]
     ys = [v for s in series for v in (s[3] + (s[4] or []) + (s[5] or []))]
     x0, x1 = min(xs), max(xs)
-    y0, y1 = min(0.0, min(ys)), max(ys) * 1.05 or 1.0
+    y0, y1, ystep = nice_range(min(0.0, min(ys)), max(ys))
+    xs0, xs1, xstep = nice_range(x0, x1)
+    if abs(xs0 - x0) < 1e-9 and abs(xs1 - x1) < 1e-9 * max(1.0, abs(x1)):
+        x0, x1 = xs0, xs1
     sx = lambda v: left + (v * xscale - x0) / (x1 - x0 or 1) * (w - left - right)
     sy = lambda v: h - bottom - (v - y0) / (y1 - y0 or 1) * (h - top - bottom)
     out = [f'<svg xmlns="http://www.w3.org/2000/svg" width="{w}" height="{h}" font-family="sans-serif" '
@@ -162,11 +174,15 @@ def svg_plot(path, title, xlabel, ylabel, series, xscale=100.0, marks=()):
            f'<text x="14" y="{(top + h - bottom) / 2}" transform="rotate(-90 14 {(top + h - bottom) / 2})">'
            f'{ylabel}</text>']
     for k in range(6):
-        xv, yv = x0 + k * (x1 - x0) / 5, y0 + k * (y1 - y0) / 5
-        px, py = left + k * (w - left - right) / 5, sy(yv)
+        xv = x0 + k * (x1 - x0) / 5
+        px = left + k * (w - left - right) / 5
         out.append(f'<text x="{px - 10}" y="{h - bottom + 16}">{xv:.3g}</text>')
-        out.append(f'<text x="{left - 50}" y="{py + 4}">{yv:.3g}</text>')
+    yv = y0
+    while yv <= y1 + 1e-9 * ystep:
+        py = sy(yv)
+        out.append(f'<text x="{left - 50}" y="{py + 4}">{yv:.4g}</text>')
         out.append(f'<line x1="{left}" y1="{py}" x2="{w - right}" y2="{py}" stroke="#eeeeee"/>')
+        yv += ystep
     for k, (label, colour, x, y, lo, hi, dash) in enumerate(series):
         dashing = f' stroke-dasharray="{dash}"' if dash else ""
         if lo and hi:
