@@ -117,11 +117,12 @@ E parse_choice(const std::string& option, const std::string& text, std::initiali
 }  // namespace detail
 
 /// Parses argv; throws usage_error naming the option on anything unknown, missing or out of range.
-/// `--quick` sets 1000 particles unless --particles is given.
+/// `--quick` sets 1000 particles and an inertial number of 1e-3 (4 times the default rate), unless
+/// --particles or --inertial-number is given: a small sample for a look, not a rate-converged run.
 inline Options parse_options(int argc, const char* const* argv) {
   Options o;
   o.command_line.assign(argv + std::min(argc, 1), argv + argc);
-  bool particles_given = false;
+  bool particles_given = false, rate_given = false;
   std::string run_option;  // one that --resume does not take
   for (int i = 1; i < argc; ++i) {
     const std::string option = argv[i];
@@ -199,6 +200,7 @@ inline Options parse_options(int argc, const char* const* argv) {
       o.beta = number("> 0", [](double v) { return v > 0; });
     } else if (option == "--inertial-number") {
       o.inertial_number = number("in (0, 0.1]", [](double v) { return v > 0 && v <= 0.1; });
+      rate_given = true;
     } else if (option == "--damping") {
       o.local_damping = number("in [0, 1)", [](double v) { return v >= 0 && v < 1; });
     } else if (option == "--confining") {
@@ -227,6 +229,7 @@ inline Options parse_options(int argc, const char* const* argv) {
         "checkpoint), not " +
         run_option);
   if (o.quick && !particles_given) o.particles = 1000;
+  if (o.quick && !rate_given) o.inertial_number = 1e-3;
   if (!o.export_lammps.empty() && o.eq12 != Eq12Form::printed)
     throw usage_error(
         "option --export-lammps: pair_style microcontact has Eq. 12 as printed only, not --eq12 cancelled or held");
