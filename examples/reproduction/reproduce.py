@@ -347,10 +347,14 @@ def write_docs(o, data, wall, seconds, inertial):
                 [(f"eta {k}", v) for k, v in eta.items()])
     energy_plot(os.path.join(img, "fig20_energy_mu.svg"), "Fig. 20: energies against mu (mean of seeds)",
                 [(f"mu {k}", v) for k, v in mu.items()])
-    for kind in ("force_chains", "microcracks"):
-        for p in ("01", "04", "09", "15"):
-            shutil.copy(os.path.join(data["base_s1"]["folder"], f"{kind}_{p}.svg"),
-                        os.path.join(img, f"fig14_15_{kind}_{p}.svg"))
+    # Figs. 14-15 are the pictures of the default run in img/biaxial/ (biaxial.md), base_s1's command.
+    with open(os.path.join(o.docs, "img", "biaxial", "summary.json")) as f:
+        pictured = json.load(f)
+    same = all(pictured[k] == data["base_s1"]["summary"][k]
+               for k in ("peak_deviatoric_stress_mpa", "microcracks_final", "contacts_bonded_initial"))
+    if not same:
+        print("reproduce.py: docs/img/biaxial is not the default run of this build (its peak, cracks or bonds "
+              "differ from base_s1's): run biaxial --out docs/img/biaxial again", file=sys.stderr)
 
     # Numbers.
     cracks = lambda p: lambda r: r["summary"]["microcracks_at_strain_percent"][p]
@@ -511,11 +515,14 @@ def write_docs(o, data, wall, seconds, inertial):
                           ("fig20_energy_mu", "Fig. 20: energies against mu")):
         add(f"![{caption}](img/reproduction/{name}.svg)")
         add("")
-    add("Figs. 14-15, seed 1: force chains and microcracks at 1, 4, 9 and 15 %:")
+    add("Figs. 14-15, seed 1: force chains and microcracks at 1, 4, 9 and 15 %, the pictures of the default run "
+        "([biaxial.md](biaxial.md#pictures))" + ("" if same else " **(of another build: they differ from this "
+                                                                  "page's default run)**") + ":")
     add("")
-    for p in ("01", "04", "09", "15"):
-        add(f"![force chains at {int(p)} %](img/reproduction/fig14_15_force_chains_{p}.svg) "
-            f"![microcracks at {int(p)} %](img/reproduction/fig14_15_microcracks_{p}.svg)")
+    add("| | 1 % | 4 % | 9 % | 15 % |")
+    add("|---|---|---|---|---|")
+    for kind, fig in (("force_chains", "force chains (Fig. 14)"), ("microcracks", "microcracks (Fig. 15)")):
+        add(f"| {fig} | " + " | ".join(f"![](img/biaxial/{kind}_{p}.svg)" for p in ("01", "04", "09", "15")) + " |")
     add("")
     with open(os.path.join(o.docs, "reproduction.md"), "w") as f:
         f.write("\n".join(lines))
