@@ -498,12 +498,39 @@ def write_docs(o, data, wall, seconds, inertial):
     add("")
     add("## The conventions the paper leaves open (seed 1)")
     add("")
-    add("| convention | peak (MPa) | strain at peak (%) | microcracks at 4 % | at 9 % | at 15 % |")
-    add("|---|---|---|---|---|---|")
+    add("Each row is one run of seed 1; the last column is the mean of |ours / paper - 1| over the paper's "
+        "numbers the run reaches (peak 6.7 MPa, 8.5 MPa at eta 1.5; microcracks 232, 1405, 1940 at 4, 9, 15 %).")
+    add("")
+    add("| convention | peak (MPa) | strain at peak (%) | microcracks at 4 % | at 9 % | at 15 % | off the paper |")
+    add("|---|---|---|---|---|---|---|")
+    paper_numbers = (("04", 232), ("09", 1405), ("15", 1940))
+    distance = {}
     for name, r in conventions:
         c = r["summary"]["microcracks_at_strain_percent"]
+        paper_peak = 8.5 if "eta 1.5" in name else 6.7  # Fig. 17's peak of the run's eta
+        off = [abs(peak(r) / paper_peak - 1)] + [abs(c[k] / v - 1) for k, v in paper_numbers if k in c]
+        distance[name] = sum(off) / len(off)
         add(f"| {name} | {peak(r):.2f} | {100 * peak_strain(r):.2f} | {c.get('04', '-')} | {c.get('09', '-')} | "
-            f"{c.get('15', '-')} |")
+            f"{c.get('15', '-')} | {100 * distance[name]:.0f} % |")
+    add("")
+    full = [n for n, r in conventions if "09" in r["summary"]["microcracks_at_strain_percent"]]
+    nearest = min(full, key=lambda n: distance[n])
+    add(f"Of the runs to 15 %, the nearest to the paper's numbers is the row \"{nearest}\". The defaults stay the paper's own "
+        "text: Table 3's stiffnesses as contact stiffnesses, eta applied to K_n (the sample stiffens with eta, as "
+        "the paper says), and Eq. 12 as printed; a reading that only moves one number nearer is not taken as "
+        "evidence of what the paper ran.")
+    add("")
+    add("## Where the paper contradicts itself")
+    add("")
+    most = max(d["table"]["e_boundary"][-1] for d in data.values() if "09" in
+               d["summary"]["microcracks_at_strain_percent"])
+    add(f"- Its bond energies at 15 %, 4522 J (eta 1) and 6311 J (eta 1.5), exceed the boundary work any of these "
+        f"runs received (at most {most:.0f} J), and the largest the platens could do on this sample at the peak "
+        "stress, about 3-4 kJ ([paper.md](paper.md#5-the-biaxial-test-of-section-24-and-the-papers-numbers)); by "
+        "Eq. 18, E_b <= E_w.")
+    add("- The eta study's baseline (eta 1, mu 0.3) has 4522 J of bond energy; the mu study, whose bond energy rises "
+        "with mu from 2333 to 2839 J, should contain the same run between them.")
+    add("- The bond energy is said to be hardly influenced by eta, yet changes by 40 % from eta 1 to 1.5.")
     add("")
     add("## Figures")
     add("")
