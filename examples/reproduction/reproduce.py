@@ -398,40 +398,51 @@ def write_docs(o, data, wall, seconds, inertial):
               "peak %.1f %% of the bonds are intact" % (100 * intact))
     trend_row("sample stiffness against eta, 1 to 1.5 (modulus at 0.5 %)", "rises", 1, base, eta["1.5"], modulus,
               0.02)
-    trend_row("residual stress against eta, 1 to 1.5", "little change", 0, base, eta["1.5"], residual, 0.10)
+    broken9 = m(base, lambda r: cracks("09")(r) / r["summary"]["contacts_bonded_initial"])[0]
+    unbonded = ("the residual here is that of an unbonded packing: %.0f %% of the bonds are broken by 9 %% strain, "
+                "most as Eq. 12 as printed falls to 0 at 6.6 %%" % (100 * broken9))
+    trend_row("residual stress against eta, 1 to 1.5", "little change", 0, base, eta["1.5"], residual, 0.10, unbonded)
+    z = lambda runs: m(runs, lambda r: r["summary"]["coordination_number"])[0]
     trend_row("initial modulus against mu, 0.1 to 0.5", "not significantly affected", 0, mu["0.1"], mu["0.5"],
-              modulus, 0.05)
+              modulus, 0.05, "mu acts in the confinement too and makes another packing: coordination %.2f at mu "
+              "0.1, %.2f at mu 0.5, and every contact of it is bonded" % (z(mu["0.1"]), z(mu["0.5"])))
     soft = all(residual(r) < peak(r) for g in (base, linear, *eta.values(), *mu.values()) for r in g)
     rows.append(("every sample softens after its peak (Figs. 17-18)", "yes", "yes" if soft else "no",
                  "trend right" if soft else "wrong", ""))
     trend_row("residual stress, linear to nonlinear (Fig. 12)", "nonlinear above linear", 1, linear, base, residual,
-              0.02, "Eq. 12 as printed drops R_nb to 0 across its first pole window at 6.6 % strain, and most bonds "
-              "break at once there (see the Eq. 12 forms below)")
+              0.02, unbonded)
     value_row("microcracks at 4 % (Fig. 16)", 232, base, cracks("04"), "",
               "the peak comes at %.1f %% here: 4 %% is past it, where the cracks multiply" %
               (100 * m(base, peak_strain)[0]))
-    value_row("microcracks at 9 % (Fig. 16)", 1405, base, cracks("09"), "",
-              "most bonds break when R_nb falls to 0 at 6.6 % strain (Eq. 12 as printed)")
-    value_row("microcracks at 15 % (Fig. 16)", 1940, base, cracks("15"), "",
-              "most bonds break when R_nb falls to 0 at 6.6 % strain (Eq. 12 as printed)")
+    held = data["eq12_held_s1"]["summary"]["microcracks_at_strain_percent"]
+    window = ("most bonds break when R_nb falls to 0 at 6.6 %% strain (Eq. 12 as printed): held at R_nb(0) "
+              "across the poles, seed 1 has %d at 9 %% and %d at 15 %%" % (held["09"], held["15"]))
+    value_row("microcracks at 9 % (Fig. 16)", 1405, base, cracks("09"), "", window)
+    value_row("microcracks at 15 % (Fig. 16)", 1940, base, cracks("15"), "", window)
     c4, c9 = m(base, cracks("04"))[0], m(base, cracks("09"))[0]
     growth = c9 / c4 - 1 if c4 else float("nan")
     rows.append(("microcracks, growth from 4 to 9 %", "+505 %", f"{growth * 100:+.0f} %",
                  verdict_value(growth, 5.05), "" if abs(growth / 5.05 - 1) <= 0.1 else
                  "the count at 4 % is already past the peak's burst"))
     eq18 = final("e_bond_eq18")
-    value_row("bond energy E_b (Eq. 18) at 15 %, eta 1 (Fig. 19)", 4522, base, eq18, "J",
-              "the paper's value exceeds the boundary work this sample can take (docs/paper.md)")
-    value_row("bond energy E_b (Eq. 18) at 15 %, eta 1.5 (Fig. 19)", 6311, eta["1.5"], eq18, "J",
-              "the paper's value exceeds the boundary work this sample can take (docs/paper.md)")
-    value_row("bond energy E_b (Eq. 18) at 15 %, mu 0.1 (Fig. 20)", 2333, mu["0.1"], eq18, "J",
-              "E_b by Eq. 18 counts the work the walls did that no spring holds: it follows the peak stress")
-    value_row("bond energy E_b (Eq. 18) at 15 %, mu 0.5 (Fig. 20)", 2839, mu["0.5"], eq18, "J",
-              "E_b by Eq. 18 counts the work the walls did that no spring holds: it follows the peak stress")
-    trend_row("bond energy against eta, 1 to 1.5", "+40 %", 1, base, eta["1.5"], eq18, 0.02)
+    most_work = max(d["table"]["e_boundary"][-1] for d in data.values()
+                    if "09" in d["summary"]["microcracks_at_strain_percent"])
+    beyond = ("the paper's value exceeds the boundary work of every run here (at most %.0f J) and what the platens "
+              "can do on this sample (paper.md, section 5)" % most_work)
+    damping = m(base, lambda r: r["summary"]["energies_final_j"]["e_damping_local"] / eq18(r))[0]
+    folded = ("%.0f %% of Eq. 18's E_b is local damping here, which Eq. 18 folds in; the energy the breaks "
+              "release is %.0f J" % (100 * damping, m(base, lambda r: r["summary"]["energies_final_j"]["e_bond"])[0]))
+    value_row("bond energy E_b (Eq. 18) at 15 %, eta 1 (Fig. 19)", 4522, base, eq18, "J", beyond)
+    value_row("bond energy E_b (Eq. 18) at 15 %, eta 1.5 (Fig. 19)", 6311, eta["1.5"], eq18, "J", beyond)
+    value_row("bond energy E_b (Eq. 18) at 15 %, mu 0.1 (Fig. 20)", 2333, mu["0.1"], eq18, "J", folded)
+    value_row("bond energy E_b (Eq. 18) at 15 %, mu 0.5 (Fig. 20)", 2839, mu["0.5"], eq18, "J", folded)
+    sooner = ("the stiffer sample peaks sooner (at %.1f %% for eta 1.5, %.1f %% for eta 1) and loses its bonds "
+              "sooner, so the walls do less work over the test" % (100 * m(eta["1.5"], peak_strain)[0],
+                                                                    100 * m(base, peak_strain)[0]))
+    trend_row("bond energy against eta, 1 to 1.5", "+40 %", 1, base, eta["1.5"], eq18, 0.02, sooner)
     trend_row("bond energy against mu, 0.1 to 0.5", "+22 %", 1, mu["0.1"], mu["0.5"], eq18, 0.02)
     for column, name in (("e_boundary", "boundary"), ("e_friction", "frictional"), ("e_rolling", "rolling")):
-        trend_row(f"{name} energy against eta, 1 to 1.5", "rises", 1, base, eta["1.5"], final(column), 0.02)
+        trend_row(f"{name} energy against eta, 1 to 1.5", "rises", 1, base, eta["1.5"], final(column), 0.02, sooner)
     trend_row("boundary energy against mu, 0.1 to 0.5", "rises", 1, mu["0.1"], mu["0.5"], final("e_boundary"), 0.02)
     trend_row("frictional energy against mu, 0.3 to 0.5", "hardly changes", 0, base, mu["0.5"], final("e_friction"),
               0.10)
@@ -456,6 +467,7 @@ def write_docs(o, data, wall, seconds, inertial):
                    ("`--eq12 cancelled`", data["eq12_cancelled_s1"]),
                    ("`--eq12 held`", data["eq12_held_s1"])]
 
+    cpu = sum(d["summary"]["shearing_cpu_seconds"] for d in data.values())
     lines = []
     add = lines.append
     add("# Reproduction of the paper's biaxial studies")
@@ -469,9 +481,10 @@ def write_docs(o, data, wall, seconds, inertial):
         "their inconsistencies are in [paper.md](paper.md#5-the-biaxial-test-of-section-24-and-the-papers-numbers).")
     add("")
     add(f"One command regenerates this page, its figures and the runs behind them: `./examples/reproduction/run.sh` "
-        f"({len(data)} runs, {o.jobs} at a time; this invocation took {wall / 60:.1f} min of wall time, and the "
-        f"runs' own wall times add up to {sum(seconds.values()) / 60:.1f} min, {sum(seconds.values()) / 60 / o.jobs:.1f} "
-        f"min per job; a run already in `out/reproduction/` with the same arguments is reused).")
+        f"({len(data)} runs, {o.jobs} at a time; a run already in `out/reproduction/` with the same arguments is "
+        f"reused). The runs' own wall times add up to {sum(seconds.values()) / 60:.1f} min, and their CPU time in "
+        f"the shearing to {cpu / 60:.1f} min: {cpu / 60 / o.jobs:.1f} min on {o.jobs} idle cores, plus the "
+        f"preparations (this invocation: {wall / 60:.1f} min of wall time).")
     add("")
     add("Verdicts: *within 10 %* for a number; *trend right* when the sign of a change is the paper's (a change "
         "below the row's tolerance counts as none); *wrong* otherwise, with the measured cause.")
@@ -492,8 +505,8 @@ def write_docs(o, data, wall, seconds, inertial):
         f"{s['confinement_unbalanced_ratio']:.1e}.")
     add("")
     add(f"Rate: the default inertial number {inertial:g} against half of it, seed 1: peak {peak(b1):.3f} against "
-        f"{peak(half):.3f} MPa ({rate_peak * 100:+.1f} %; the issue's bound 2 %), microcracks at 4 % "
-        f"{cracks('04')(b1)} against {cracks('04')(half)} ({rate_cracks * 100:+.1f} %; bound 5 %), largest inertial "
+        f"{peak(half):.3f} MPa ({rate_peak * 100:+.1f} %; the target: within 2 %), microcracks at 4 % "
+        f"{cracks('04')(b1)} against {cracks('04')(half)} ({rate_cracks * 100:+.1f} %; the target: within 5 %), largest inertial "
         f"number over the run {s['inertial_number_max']:.2g}.")
     add("")
     add("## The conventions the paper leaves open (seed 1)")
