@@ -6,11 +6,12 @@ set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 "$root/cmake/build-examples.sh" examples contact_path biaxial
 build="$root/build/examples"
-out="$root/out/biaxial"
-mkdir -p "$out"
-echo "== one bonded contact along examples/contact_path/paths/demo.csv (first rows of $out/contact_path_demo.csv):"
-"$build/examples/contact_path/contact_path" "$root/examples/contact_path/paths/demo.csv" >"$out/contact_path_demo.csv"
-sed -n 1,6p "$out/contact_path_demo.csv"
+mkdir -p "$root/out"
+demo="$root/out/contact_path_demo.csv"
+echo "== one bonded contact along examples/contact_path/paths/demo.csv (first rows of $demo):"
+"$build/examples/contact_path/contact_path" "$root/examples/contact_path/paths/demo.csv" >"$demo"
+sed -n 1,6p "$demo"
 echo "== the biaxial test of An et al. (2018), section 2.4:"
+out="$root/out/biaxial"  # a result set of its own: the run replaces it whole (docs/biaxial.md)
 "$build/examples/biaxial/biaxial" --out "$out" "$@"
 echo "pictures: $out/*.svg (open them in a browser); numbers: $out/summary.json, $out/stress_strain.csv"
