@@ -23,7 +23,7 @@
 namespace biaxial {
 
 inline constexpr std::array<char, 8> checkpoint_magic{'B', 'I', 'A', 'X', 'I', 'A', 'L', 'C'};
-inline constexpr std::uint32_t checkpoint_version = 1;
+inline constexpr std::uint32_t checkpoint_version = 2;
 
 /// Who the checkpoint belongs to: read first, to rebuild the options before the World is made.
 struct RunHeader {

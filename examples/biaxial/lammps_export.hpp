@@ -10,6 +10,7 @@
 #include <utility>
 #include <vector>
 
+#include "options.hpp"
 #include "sample_box.hpp"
 
 namespace biaxial {
@@ -49,9 +50,18 @@ struct LammpsRun {
   double servo_relaxation = 0;                             ///< the servo gain's alpha
   double local_damping = 0;                                ///< Cundall's alpha
   double strain_end = 0;
-  bool eq12 = true;          ///< R_nb from Eq. 12 at the axial strain (the nonlinear model), else a constant
-  double bond_strength = 0;  ///< N, when !eq12
+  std::string strength;  ///< pair_style microcontact's strength argument: "eq12/held v_strain", ..., or R_nb in N
 };
+
+/// pair_style microcontact's strength argument for the run's R_nb: Eq. 12 in the form of --eq12, of the axial
+/// strain (in.biaxial.lmp's v_strain), or the linear model's constant `linear` (N).
+inline std::string lammps_strength(const Options& o, double linear) {
+  if (o.model == Model::linear) return detail::shortest(linear);
+  return std::string(o.eq12 == Eq12Form::printed ? "eq12"
+                     : o.eq12 == Eq12Form::held  ? "eq12/held"
+                                                 : "eq12/cancelled") +
+         " v_strain";
+}
 
 /// Writes DIR/sample.data (atom_style sphere: the box with room for the side walls to move out, the disks and
 /// their half-step velocities) and DIR/sample.lmp (equal-style variables of the run, read with `include`).
@@ -94,8 +104,8 @@ inline void write_lammps_sample(const std::string& dir, const LammpsSample& s, c
   std::fprintf(f, "variable rolling string %s\n", r.rolling.c_str());
   var("density", s.disks.empty() ? 0 : s.disks.front().density);
   var("kn", r.kn), var("ks", r.ks), var("mu", r.mu), var("rtb", r.rtb);
-  var("bond_width", r.bond_width), var("wall_kn", r.wall_kn), var("eq12", r.eq12 ? 1 : 0);
-  var("bond_strength", r.bond_strength);
+  var("bond_width", r.bond_width), var("wall_kn", r.wall_kn);
+  std::fprintf(f, "variable strength string \"%s\"\n", r.strength.c_str());
   var("dt", r.dt), var("platen_speed", r.platen_speed), var("strain_rate", r.strain_rate);
   var("confining", r.confining), var("servo_max_speed", r.servo_max_speed);
   var("servo_relaxation", r.servo_relaxation), var("local_damping", r.local_damping);

@@ -136,7 +136,7 @@ std::string self_check(const Shearing& sh, const dem2d::Energy& e, bool ledger) 
   char text[256];
   for (const Row& r : sh.rows)
     for (const double v : {r.deviatoric_stress_mpa, r.volumetric_strain, r.e_boundary, r.e_strain, r.e_friction,
-                           r.e_rolling, r.e_kinetic, r.e_bond, r.e_damping, r.e_residual})
+                           r.e_rolling, r.e_kinetic, r.e_bond, r.e_damping, r.e_residual, r.bond_strength_n})
       if (!std::isfinite(v)) {
         std::snprintf(text, sizeof text, "a value of the row at axial strain %g is not finite (%g)", r.axial_strain, v);
         return text;
@@ -211,7 +211,7 @@ int run(const Options& o) {
   const LammpsSample sample = exporting ? LammpsSample::of(world) : LammpsSample{};
 
   const auto eq12 = o.eq12 == Eq12Form::cancelled ? mc::Eq12Strength<T>::cancelled() : mc::Eq12Strength<T>();
-  const HeldEq12<T> held;
+  const mc::HeldEq12Strength<T> held;
   const mc::ConstantStrength<T> constant{T(linear_bond_strength)};
   const bool nonlinear = o.model == Model::nonlinear;
   const auto strength = [&](T strain) {
@@ -236,7 +236,7 @@ int run(const Options& o) {
                         {o.rolling, double(p.kn), double(p.ks), double(p.mu), double(p.shear_strength), double(p.width),
                          double(wall_parameters.kn), shearing_dt, sh.platen_speed, sh.strain_rate,
                          double(servo.target_stress), double(servo.max_speed), double(servo.relaxation),
-                         o.local_damping, o.strain_end, nonlinear, linear_bond_strength});
+                         o.local_damping, o.strain_end, lammps_strength(o, linear_bond_strength)});
   }
 
   std::size_t peak = 0;

@@ -40,9 +40,9 @@ struct Options {
   bool quick = false;
   Scalar scalar = Scalar::float64;
   bool ledger = true;
-  double dt_fraction = 0.2;           ///< time step / smallest critical step of one contact
-  double prepare_dt_fraction = 0;     ///< the same for generation and confinement; 0 = dt_fraction
-  Eq12Form eq12 = Eq12Form::printed;  ///< Eq. 12 as printed (clamped), cancelled, or held across the poles
+  double dt_fraction = 0.2;        ///< time step / smallest critical step of one contact
+  double prepare_dt_fraction = 0;  ///< the same for generation and confinement; 0 = dt_fraction
+  Eq12Form eq12 = Eq12Form::held;  ///< Eq. 12 held at R_nb(0) across its poles, as printed (clamped), or cancelled
   Stiffness stiffness = Stiffness::contact;
   EtaHolds eta_holds = EtaHolds::ks;
   double width = 0;                 ///< contact width B, m; 0 = beta x mean radius
@@ -67,6 +67,14 @@ struct Options {
 /// 0.05 to 0.3 with energy residuals <= 1e-4 (docs/img/biaxial_sweep/sweep.md); at 1 the run blows up.
 inline constexpr double stable_dt_fraction = 0.3;
 
+inline const char* to_string(Model m) { return m == Model::linear ? "linear" : "nonlinear"; }
+inline const char* to_string(Eq12Form f) {
+  return f == Eq12Form::cancelled ? "cancelled" : f == Eq12Form::held ? "held" : "printed";
+}
+inline const char* to_string(Stiffness s) { return s == Stiffness::particle ? "particle" : "contact"; }
+inline const char* to_string(EtaHolds h) { return h == EtaHolds::kn ? "kn" : "ks"; }
+inline const char* to_string(Scalar s) { return s == Scalar::float32 ? "float" : "double"; }
+
 namespace detail {
 inline std::string shortest(double v) {
   char text[32];
@@ -82,7 +90,7 @@ inline std::string usage_text() {
          "]\n"
          "               [--particles N] [--seed N] [--strain-end X] [--out DIR] [--quick]\n"
          "               [--scalar double|float] [--ledger on|off] [--dt-fraction X] [--width B | --beta X]\n"
-         "               [--prepare-dt-fraction X] [--eq12 printed|cancelled|held]\n"
+         "               [--prepare-dt-fraction X] [--eq12 held|printed|cancelled]\n"
          "               [--stiffness contact|particle] [--eta-holds ks|kn] [--particles auto]\n"
          "               [--inertial-number X (default " +
          detail::shortest(Options{}.inertial_number) +
@@ -230,9 +238,6 @@ inline Options parse_options(int argc, const char* const* argv) {
         run_option);
   if (o.quick && !particles_given) o.particles = 1000;
   if (o.quick && !rate_given) o.inertial_number = 1e-3;
-  if (!o.export_lammps.empty() && o.eq12 != Eq12Form::printed)
-    throw usage_error(
-        "option --export-lammps: pair_style microcontact has Eq. 12 as printed only, not --eq12 cancelled or held");
   for (const auto& [option, fraction] :
        {std::pair{"--dt-fraction", o.dt_fraction}, std::pair{"--prepare-dt-fraction", o.prepare_dt_fraction}})
     if (fraction > stable_dt_fraction && !o.force)
@@ -241,13 +246,5 @@ inline Options parse_options(int argc, const char* const* argv) {
                         " (add --force to run it anyway)");
   return o;
 }
-
-inline const char* to_string(Model m) { return m == Model::linear ? "linear" : "nonlinear"; }
-inline const char* to_string(Eq12Form f) {
-  return f == Eq12Form::cancelled ? "cancelled" : f == Eq12Form::held ? "held" : "printed";
-}
-inline const char* to_string(Stiffness s) { return s == Stiffness::particle ? "particle" : "contact"; }
-inline const char* to_string(EtaHolds h) { return h == EtaHolds::kn ? "kn" : "ks"; }
-inline const char* to_string(Scalar s) { return s == Scalar::float32 ? "float" : "double"; }
 
 }  // namespace biaxial

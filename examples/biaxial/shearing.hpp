@@ -133,7 +133,7 @@ Shearing shear(World& world, const Options& o, double d_mean, double density, St
   }
   const double h0 = out.h0, a0 = out.a0;
 
-  const double row_every = std::min(0.001, o.strain_end / 100);
+  const double row_every = std::min(0.001, o.strain_end / 10);  // the same rows for any run of 1 % or more
   const double dt = double(world.settings().time_step);
   const std::uint64_t expected = std::uint64_t(o.strain_end / out.strain_rate / dt) + 1;
   out.rows.reserve(std::size_t(o.strain_end / row_every) + 8);
@@ -159,6 +159,7 @@ Shearing shear(World& world, const Options& o, double d_mean, double density, St
     r.e_bond = e.bond_total();
     r.e_damping = e.damping();
     r.e_residual = e.residual();
+    r.bond_strength_n = double(strength(T(strain)));
     out.rows.push_back(r);
     out.cracks_by_mode.push_back(world.failures());
     if (b.mean_stress() > 0)

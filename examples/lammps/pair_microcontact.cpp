@@ -83,9 +83,15 @@ void PairMicrocontact::settings(int narg, char** arg) {
         error->all(FLERR, "pair_style microcontact: slip objective|lammps");
       lammps_slip_ = value == "lammps";
     } else if (key == "strength") {
-      eq12_ = value == "eq12";
+      // eq12 (as printed), eq12/cancelled or eq12/held: the forms of docs/laws/bond_strength.md.
+      eq12_ = nullptr;
+      if (value == "eq12") eq12_ = microcontact::Eq12Strength<double>{};
+      if (value == "eq12/cancelled") eq12_ = microcontact::Eq12Strength<double>::cancelled();
+      if (value == "eq12/held") eq12_ = microcontact::HeldEq12Strength<double>{};
+      if (value.rfind("eq12", 0) == 0 && !eq12_)
+        error->all(FLERR, "pair_style microcontact: strength eq12|eq12/cancelled|eq12/held v_strain, not " + value);
       if (eq12_) {
-        if (k + 2 >= narg) error->all(FLERR, "pair_style microcontact: strength eq12 v_strain");
+        if (k + 2 >= narg) error->all(FLERR, "pair_style microcontact: strength " + value + " v_strain");
         ++k;
       }
       const std::string v = arg[k + 1];
@@ -93,7 +99,7 @@ void PairMicrocontact::settings(int narg, char** arg) {
       if (v.rfind("v_", 0) == 0)
         strength_variable_ = v.substr(2);
       else if (eq12_)
-        error->all(FLERR, "pair_style microcontact: strength eq12 needs a variable v_name");
+        error->all(FLERR, "pair_style microcontact: strength " + value + " needs a variable v_name");
       else
         strength_ = number(k + 1);
     } else {
@@ -174,7 +180,7 @@ double PairMicrocontact::init_one(int, int) { return contact_reach_; }
 double PairMicrocontact::bond_strength() {
   if (strength_variable_.empty()) return strength_;
   const double value = input->variable->compute_equal(strength_index_);
-  if (eq12_) return microcontact::Eq12Strength<double>{}(value);
+  if (eq12_) return eq12_(value);
   return std::max(0.0, value);
 }
 

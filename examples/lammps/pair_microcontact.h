@@ -1,6 +1,7 @@
 /// @brief pair_style microcontact: the contact laws of An et al. (2018) for 2D disks in LAMMPS (docs/lammps.md).
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -34,14 +35,14 @@ class PairMicrocontact : public Pair {
   std::unique_ptr<microcontact::lammps::Loop> loop_;
   FixMicrocontactHistory* history_ = nullptr;
   bool lammps_slip_ = false;
-  bool install_bonds_ = false;     ///< at the next force computation
-  bool ledger_ = true;             ///< book the energies: some compute microcontact is defined
-  double strength_ = 0.0;          ///< constant R_nb, N
-  std::string strength_variable_;  ///< or an equal-style variable: R_nb itself, or the strain of Eq. 12
-  int strength_index_ = -1;        ///< of that variable, found at init
-  bool eq12_ = false;
-  double cutoff_ = 0.0;         ///< largest centre distance of a contact, m (0: twice the largest radius)
-  double contact_reach_ = 0.0;  ///< the cutoff in use: cutoff_ or twice the largest radius at init, m
+  bool install_bonds_ = false;          ///< at the next force computation
+  bool ledger_ = true;                  ///< book the energies: some compute microcontact is defined
+  double strength_ = 0.0;               ///< constant R_nb, N
+  std::string strength_variable_;       ///< or an equal-style variable: R_nb itself, or the strain of Eq. 12
+  int strength_index_ = -1;             ///< of that variable, found at init
+  std::function<double(double)> eq12_;  ///< R_nb of the strain variable: a form of Eq. 12, or empty
+  double cutoff_ = 0.0;                 ///< largest centre distance of a contact, m (0: twice the largest radius)
+  double contact_reach_ = 0.0;          ///< the cutoff in use: cutoff_ or twice the largest radius at init, m
   int partners_ = 16;
 };
 

@@ -22,6 +22,9 @@ import time
 # ---- the runs -----------------------------------------------------------------------------------------
 
 
+RATE_CHECK_END = "0.045"
+
+
 def study_runs(seeds):
     """name -> biaxial arguments. Base: the defaults (nonlinear model, eta 1, mu 0.3)."""
     runs = {}
@@ -32,15 +35,17 @@ def study_runs(seeds):
             runs[f"eta{eta}_s{s}"] = ["--seed", str(s), "--eta", eta]
         for mu in ("0.1", "0.5"):
             runs[f"mu{mu}_s{s}"] = ["--seed", str(s), "--mu", mu]
-    # The rate check: the default rate halved.
-    runs["halfrate_s1"] = ["--seed", "1", "--inertial-number", "HALF"]
-    # The conventions the paper leaves open, each against base_s1 (to the peak where only it is asked).
-    runs["particle_stiffness_s1"] = ["--seed", "1", "--stiffness", "particle", "--strain-end", "0.06"]
-    runs["eta1.5_holds_kn_s1"] = ["--seed", "1", "--eta", "1.5", "--eta-holds", "kn", "--strain-end", "0.06"]
-    runs["particles_auto_s1"] = ["--seed", "1", "--particles", "auto", "--strain-end", "0.06"]
-    runs["particles_3000_s1"] = ["--seed", "1", "--particles", "3000", "--strain-end", "0.06"]
+    # The rate check: the default rate halved, on every seed, to past the peak and 4 % (a run's rows do not depend
+    # on where it stops, for any --strain-end of 1 % or more: the half-rate runs are the first part of full ones).
+    for s in range(1, seeds + 1):
+        runs[f"halfrate_s{s}"] = ["--seed", str(s), "--inertial-number", "HALF", "--strain-end", RATE_CHECK_END]
+    # The conventions the paper leaves open, each against base_s1 (to past the peak where only it is asked).
+    runs["particle_stiffness_s1"] = ["--seed", "1", "--stiffness", "particle", "--strain-end", "0.08"]
+    runs["eta1.5_holds_kn_s1"] = ["--seed", "1", "--eta", "1.5", "--eta-holds", "kn", "--strain-end", "0.05"]
+    runs["particles_auto_s1"] = ["--seed", "1", "--particles", "auto", "--strain-end", "0.05"]
+    runs["particles_3000_s1"] = ["--seed", "1", "--particles", "3000", "--strain-end", "0.05"]
+    runs["eq12_printed_s1"] = ["--seed", "1", "--eq12", "printed"]
     runs["eq12_cancelled_s1"] = ["--seed", "1", "--eq12", "cancelled"]
-    runs["eq12_held_s1"] = ["--seed", "1", "--eq12", "held"]
     return runs
 
 
@@ -233,37 +238,25 @@ def energy_plot(path, title, groups):
     svg_plot(path, title, "axial strain (%)", "energy (J, 1 m thickness)", series)
 
 
-# ---- Eq. 12 as the laws receive it (the library's Eq12Strength, and the example's held form) ------------
-
-A = (10410.0, -3062658.0, 154887270.0)
-B = (1.0, -308.0, 19620.0, -249375.0)
+# ---- the rate check -------------------------------------------------------------------------------------
 
 
-def eq12_raw(e):
-    x = e * e
-    return (A[0] + x * (A[1] + x * A[2])) / (B[0] + x * (B[1] + x * (B[2] + x * B[3])))
-
-
-def eq12_cancelled(e):
-    den = lambda x: B[0] + x * (B[1] + x * (B[2] + x * B[3]))
-    lo, hi = 0.02, 0.09
-    for _ in range(200):
-        mid = 0.5 * (lo + hi)
-        if (den(mid) > 0) == (den(lo) > 0):
-            lo = mid
-        else:
-            hi = mid
-    y3 = 0.5 * (lo + hi)
-    return -A[2] / (B[3] * y3) / (1 - e * e / y3)
-
-
-def eq12_printed(e):
-    return min(max(eq12_raw(min(abs(e), 0.15)), 0.0), 2 * A[0])
-
-
-def eq12_held(e):
-    e = min(abs(e), 0.15)
-    return A[0] if abs(eq12_raw(e) / eq12_cancelled(e) - 1) > 0.1 else eq12_printed(e)
+def rate_check(base, half, inertial):
+    """The default rate against half of it, seed by seed and on the mean over the seeds."""
+    c4 = lambda r: r["summary"]["microcracks_at_strain_percent"]["04"]
+    seeds = [{"seed": b["summary"]["parameters"]["seed"], "peak_mpa": [peak(b), peak(h)],
+              "peak_change": peak(h) / peak(b) - 1, "cracks_4": [c4(b), c4(h)], "cracks_4_change": c4(h) / c4(b) - 1}
+             for b, h in zip(base, half)]
+    mean = lambda f, runs: statistics.fmean(f(r) for r in runs)
+    peaks = [mean(peak, base), mean(peak, half)]
+    cracks = [mean(c4, base), mean(c4, half)]
+    differences = [c4(h) - c4(b) for b, h in zip(base, half)]
+    out = {"inertial_number": inertial, "half": inertial / 2, "seeds": seeds, "peak_mpa": peaks,
+           "peak_change": peaks[1] / peaks[0] - 1, "cracks_4": cracks, "cracks_4_change": cracks[1] / cracks[0] - 1,
+           "cracks_4_change_standard_error": statistics.stdev(differences) / math.sqrt(len(differences)) / cracks[0],
+           "targets": {"peak_change": 0.02, "cracks_4_change": 0.05}}
+    out["converged"] = abs(out["peak_change"]) < 0.02 and abs(out["cracks_4_change"]) < 0.05
+    return out
 
 
 # ---- the table ------------------------------------------------------------------------------------------
@@ -329,11 +322,12 @@ def write_docs(o, data, wall, seconds, inertial):
     group_plot(os.path.join(img, "fig12_stress_strain.svg"), "Fig. 12: linear and nonlinear models",
                "deviatoric stress (MPa)", [("nonlinear (Eq. 12)", base), ("linear (10 kN)", linear)],
                "deviatoric_stress_mpa")
-    xs = [k * 0.0001 for k in range(1501)]
+    # R_nb as each run handed it to the laws (stress_strain.csv's bond_strength_n), seed 1.
+    forms = (("held across the poles (default)", "base_s1", ""), ("printed, clamped", "eq12_printed_s1", "6,4"),
+             ("cancelled", "eq12_cancelled_s1", "2,2"))
     svg_plot(os.path.join(img, "fig13_bond_strength.svg"), "Fig. 13: R_nb against axial strain", "axial strain (%)",
-             "R_nb (N)", [("printed, clamped (default)", COLOURS[0], xs, [eq12_printed(x) for x in xs], None, None, ""),
-                          ("cancelled", COLOURS[1], xs, [eq12_cancelled(x) for x in xs], None, None, "6,4"),
-                          ("held across the poles", COLOURS[2], xs, [eq12_held(x) for x in xs], None, None, "2,2")],
+             "R_nb (N)", [(label, COLOURS[k], data[run]["table"]["axial_strain"], data[run]["table"]["bond_strength_n"],
+                           None, None, dash) for k, (label, run, dash) in enumerate(forms)],
              marks=[(m(base, peak_strain)[0], "mean peak")])
     ys = m(base, yield_strain)[0]
     group_plot(os.path.join(img, "fig16_microcracks.svg"), "Fig. 16: microcracks against strain",
@@ -398,10 +392,11 @@ def write_docs(o, data, wall, seconds, inertial):
               "peak %.1f %% of the bonds are intact" % (100 * intact))
     trend_row("sample stiffness against eta, 1 to 1.5 (modulus at 0.5 %)", "rises", 1, base, eta["1.5"], modulus,
               0.02)
-    broken9 = m(base, lambda r: cracks("09")(r) / r["summary"]["contacts_bonded_initial"])[0]
-    unbonded = ("the residual here is that of an unbonded packing: %.0f %% of the bonds are broken by 9 %% strain, "
-                "most as Eq. 12 as printed falls to 0 at 6.6 %%" % (100 * broken9))
-    trend_row("residual stress against eta, 1 to 1.5", "little change", 0, base, eta["1.5"], residual, 0.10, unbonded)
+    broken = lambda runs: 100 * m(runs, lambda r: cracks("15")(r) / r["summary"]["contacts_bonded_initial"])[0]
+    residual_cause = ("the residual is carried by the bonds left: %.0f %% of them are broken at 15 %% strain with "
+                      "eta 1, %.0f %% with eta 1.5" % (broken(base), broken(eta["1.5"])))
+    trend_row("residual stress against eta, 1 to 1.5", "little change", 0, base, eta["1.5"], residual, 0.10,
+              residual_cause)
     z = lambda runs: m(runs, lambda r: r["summary"]["coordination_number"])[0]
     trend_row("initial modulus against mu, 0.1 to 0.5", "not significantly affected", 0, mu["0.1"], mu["0.5"],
               modulus, 0.05, "mu acts in the confinement too and makes another packing: coordination %.2f at mu "
@@ -410,13 +405,16 @@ def write_docs(o, data, wall, seconds, inertial):
     rows.append(("every sample softens after its peak (Figs. 17-18)", "yes", "yes" if soft else "no",
                  "trend right" if soft else "wrong", ""))
     trend_row("residual stress, linear to nonlinear (Fig. 12)", "nonlinear above linear", 1, linear, base, residual,
-              0.02, unbonded)
+              0.02, "%.0f %% of the bonds are broken at 15 %% strain with the nonlinear model, %.0f %% with the "
+              "linear one (R_nb 10 kN)" % (broken(base), broken(linear)))
     value_row("microcracks at 4 % (Fig. 16)", 232, base, cracks("04"), "",
               "the peak comes at %.1f %% here: 4 %% is past it, where the cracks multiply" %
               (100 * m(base, peak_strain)[0]))
-    held = data["eq12_held_s1"]["summary"]["microcracks_at_strain_percent"]
-    window = ("most bonds break when R_nb falls to 0 at 6.6 %% strain (Eq. 12 as printed): held at R_nb(0) "
-              "across the poles, seed 1 has %d at 9 %% and %d at 15 %%" % (held["09"], held["15"]))
+    printed = data["eq12_printed_s1"]["summary"]["microcracks_at_strain_percent"]
+    after = m(base, lambda r: cracks("15")(r) / cracks("04")(r) - 1)[0]
+    window = ("fewer bonds break after the peak's burst: from 4 to 15 %% the count grows by %.0f %% here, by %.0f %% "
+              "in the paper (with Eq. 12 as printed, which falls to 0 at 6.6 %% strain, seed 1 has %d at 9 %% and %d "
+              "at 15 %%)" % (100 * after, 100 * (1940 / 232 - 1), printed["09"], printed["15"]))
     value_row("microcracks at 9 % (Fig. 16)", 1405, base, cracks("09"), "", window)
     value_row("microcracks at 15 % (Fig. 16)", 1940, base, cracks("15"), "", window)
     c4, c9 = m(base, cracks("04"))[0], m(base, cracks("09"))[0]
@@ -454,18 +452,19 @@ def write_docs(o, data, wall, seconds, inertial):
                  ""))
 
     # The rate check and the conventions.
-    b1, half = data["base_s1"], data["halfrate_s1"]
-    rate_peak = peak(half) / peak(b1) - 1
-    rate_cracks = cracks("04")(half) / cracks("04")(b1) - 1
+    b1 = data["base_s1"]
+    rate = rate_check(base, group("halfrate"), inertial)
+    with open(os.path.join(img, "rate_check.json"), "w") as f:
+        json.dump(rate, f, indent=2)
     conventions = [(f"default (contact stiffness, K_s held, {b1['summary']['particles_generated']} disks, Eq. 12 "
-                    "printed)", b1),
+                    "held)", b1),
                    ("`--stiffness particle` (Table 3's k per particle: K = k/2)", data["particle_stiffness_s1"]),
                    ("`--eta 1.5 --eta-holds kn` (K_n held, K_s = K_n/1.5)", data["eta1.5_holds_kn_s1"]),
                    ("`--eta 1.5` (K_s held, the default)", data["eta1.5_s1"]),
                    ("`--particles auto` (from the grading at d_max = 1 mm)", data["particles_auto_s1"]),
                    ("`--particles 3000`", data["particles_3000_s1"]),
-                   ("`--eq12 cancelled`", data["eq12_cancelled_s1"]),
-                   ("`--eq12 held`", data["eq12_held_s1"])]
+                   ("`--eq12 printed`", data["eq12_printed_s1"]),
+                   ("`--eq12 cancelled`", data["eq12_cancelled_s1"])]
 
     cpu = sum(d["summary"]["shearing_cpu_seconds"] for d in data.values())
     lines = []
@@ -504,10 +503,25 @@ def write_docs(o, data, wall, seconds, inertial):
         f"{s['confinement_stress_error']:.1e} of 0.2 MPa over the last window, unbalanced-force ratio "
         f"{s['confinement_unbalanced_ratio']:.1e}.")
     add("")
-    add(f"Rate: the default inertial number {inertial:g} against half of it, seed 1: peak {peak(b1):.3f} against "
-        f"{peak(half):.3f} MPa ({rate_peak * 100:+.1f} %; the target: within 2 %), microcracks at 4 % "
-        f"{cracks('04')(b1)} against {cracks('04')(half)} ({rate_cracks * 100:+.1f} %; the target: within 5 %), largest inertial "
-        f"number over the run {s['inertial_number_max']:.2g}.")
+    add(f"Rate: the default inertial number {inertial:g} (largest over seed 1's run: "
+        f"{s['inertial_number_max']:.2g}) against half of it, on every seed (the half-rate runs stop at "
+        f"{float(RATE_CHECK_END) * 100:g} %; `img/reproduction/rate_check.json`). The targets: the peak within 2 %, "
+        "the microcracks at 4 % within 5 %.")
+    add("")
+    add("| seed | peak (MPa) | at half the rate | change | microcracks at 4 % | at half the rate | change |")
+    add("|---|---|---|---|---|---|---|")
+    for r in rate["seeds"]:
+        add(f"| {r['seed']} | {r['peak_mpa'][0]:.3f} | {r['peak_mpa'][1]:.3f} | {100 * r['peak_change']:+.1f} % | "
+            f"{r['cracks_4'][0]} | {r['cracks_4'][1]} | {100 * r['cracks_4_change']:+.1f} % |")
+    add(f"| mean | {rate['peak_mpa'][0]:.3f} | {rate['peak_mpa'][1]:.3f} | **{100 * rate['peak_change']:+.1f} %** | "
+        f"{rate['cracks_4'][0]:.0f} | {rate['cracks_4'][1]:.0f} | **{100 * rate['cracks_4_change']:+.1f} %** |")
+    add("")
+    changes = [100 * r["peak_change"] for r in rate["seeds"]]
+    add(f"Seed by seed the peak moves by {min(changes):+.1f} to {max(changes):+.1f} %; the crack count at 4 % of one "
+        f"seed moves by up to {100 * max(abs(r['cracks_4_change']) for r in rate['seeds']):.0f} % either way, as the "
+        "burst that follows the peak starts a little sooner or later, so the check is made on the mean over the "
+        f"seeds (standard error of its change: {100 * rate['cracks_4_change_standard_error']:.1f} %). Verdict: "
+        f"**{'converged' if rate['converged'] else 'not converged'}** by the issue's measure.")
     add("")
     add("## The conventions the paper leaves open (seed 1)")
     add("")
@@ -528,10 +542,12 @@ def write_docs(o, data, wall, seconds, inertial):
     add("")
     full = [n for n, r in conventions if "09" in r["summary"]["microcracks_at_strain_percent"]]
     nearest = min(full, key=lambda n: distance[n])
-    add(f"Of the runs to 15 %, the nearest to the paper's numbers is the row \"{nearest}\". The defaults stay the paper's own "
-        "text: Table 3's stiffnesses as contact stiffnesses, eta applied to K_n (the sample stiffens with eta, as "
-        "the paper says), and Eq. 12 as printed; a reading that only moves one number nearer is not taken as "
-        "evidence of what the paper ran.")
+    add(f"Of the runs to 15 %, the nearest to the paper's numbers is the row \"{nearest}\". The defaults: Table 3's "
+        "stiffnesses as contact stiffnesses (the paper's model has K_n and K_s of its own, Eqs. 1-4), eta applied "
+        "by holding K_s (the sample stiffens with eta, as the paper says), and Eq. 12 held at R_nb(0) across its "
+        "two pole windows: as printed, Eq. 12 falls to 0 near 6.6 % strain and breaks most bonds at once, which "
+        "no figure of the paper shows (its Fig. 16 has 1405 cracks at 9 %); held, it is the printed curve "
+        "everywhere else.")
     add("")
     add("## Where the paper contradicts itself")
     add("")

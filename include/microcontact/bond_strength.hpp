@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <utility>
+#include <vector>
 
 #include "microcontact/error.hpp"
 
@@ -111,12 +112,49 @@ class Eq12Strength {
 
   T floor() const noexcept { return floor_; }
   T ceiling() const noexcept { return ceiling_; }
+  T strain_limit() const noexcept { return strain_limit_; }
 
  private:
   Coefficients c_;
   T floor_;
   T ceiling_;
   T strain_limit_;
+};
+
+/// Eq. 12 as printed, held at R_nb(0) across its two pole windows (our reading, docs/laws/bond_strength.md):
+/// the strains at which the printed form departs from the cancelled one by more than `departure`, found
+/// by a scan of [0, strain_limit] at construction (about [0.0617, 0.0710] and [0.1239, 0.1243] at 10 %).
+/// Elsewhere the printed form, clamped as Eq12Strength clamps it.
+template <class T>
+class HeldEq12Strength {
+ public:
+  explicit HeldEq12Strength(double departure = 0.1) {
+    detail::require_positive("departure", departure);
+    constexpr double scan_step = 1e-6;
+    const auto cancelled = Eq12Strength<T>::cancelled();
+    const double limit = double(printed_.strain_limit());
+    bool inside = false;
+    for (double e = 0; e <= limit; e += scan_step) {
+      const bool off = !(std::abs(printed_.raw(e) / cancelled.raw(e) - 1) <= departure);
+      if (off && !inside) windows_.push_back({e, limit});
+      if (!off && inside) windows_.back().second = e;
+      inside = off;
+    }
+  }
+
+  T operator()(T strain) const noexcept {
+    const double e = std::min(std::abs(double(strain)), double(printed_.strain_limit()));
+    for (const auto& [from, to] : windows_)
+      if (e >= from && e <= to) return T(printed_.raw(0));
+    return printed_(T(e));
+  }
+
+  /// The held windows of the axial strain, [from, to] each.
+  const std::vector<std::pair<double, double>>& windows() const noexcept { return windows_; }
+
+ private:
+  Eq12Strength<T> printed_{};
+  std::vector<std::pair<double, double>> windows_;
 };
 
 /// Any callable of a scene variable, with the same clamping as Eq12Strength.

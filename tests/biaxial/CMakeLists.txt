@@ -15,6 +15,10 @@ if(TARGET biaxial)
   add_test(NAME biaxial.quick.outputs COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/check_outputs.py
                                               ${quick_out} 0.01 1e-3)
   set_tests_properties(biaxial.quick.outputs PROPERTIES FIXTURES_REQUIRED biaxial_quick)
+  # A run stopped sooner has the same rows as the first part of a longer one (check_prefix.py).
+  add_test(NAME biaxial.quick.shorter_run COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/check_prefix.py
+                                                  $<TARGET_FILE:biaxial> ${quick_out} ${quick_out}_to2)
+  set_tests_properties(biaxial.quick.shorter_run PROPERTIES FIXTURES_REQUIRED biaxial_quick)
   # Bad options: exit status 2 and a message that names the option.
   foreach(case "--rolling;sideways;--rolling" "--eta;-1;--eta" "--particles;12.5;--particles" "--frobnicate;;--frobnicate"
           "--dt-fraction;2;--dt-fraction" "--model;quadratic;--model" "--seed;-3;--seed" "--mu;abc;--mu"

@@ -10,15 +10,15 @@ if(TARGET biaxial)
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/biaxial_restart.sh $<TARGET_FILE:lmp_microcontact>
                    $<TARGET_FILE:biaxial> ${CMAKE_CURRENT_BINARY_DIR}/biaxial_restart)
   set_tests_properties(lammps_biaxial_restart PROPERTIES LABELS lammps)
-  # --export-lammps refuses what pair_style microcontact cannot do: exit status 2, the option named.
-  add_test(NAME lammps_biaxial_export_bad_option
-           COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:biaxial> "-DARGS=--eq12;cancelled;--export-lammps;never"
-                   -DSTATUS=2 "-DMESSAGE=option --export-lammps: pair_style microcontact has Eq. 12 as printed only"
-                   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/never -P ${PROJECT_SOURCE_DIR}/tests/biaxial/expect_failure.cmake)
-  set_tests_properties(lammps_biaxial_export_bad_option PROPERTIES LABELS lammps)
 else()
   message(STATUS "tests/lammps: no examples/biaxial target, the lammps_biaxial tests left out")
 endif()
+
+# A strength the pair style does not know is refused, with the forms it knows.
+add_test(NAME lammps_pair_bad_strength
+         COMMAND lmp_microcontact -in ${CMAKE_CURRENT_SOURCE_DIR}/bad_strength.lmp -log none)
+set_tests_properties(lammps_pair_bad_strength PROPERTIES LABELS lammps PASS_REGULAR_EXPRESSION
+                     "strength eq12[|]eq12/cancelled[|]eq12/held v_strain, not eq12/bogus")
 
 if(NOT TARGET lammps_packing)
   message(WARNING "tests/lammps needs bench/lammps (MICROCONTACT_BUILD_BENCH=ON): its tests are left out")

@@ -171,3 +171,43 @@ TEST_CASE("Eq. 12 cancelled: within 5 % of the printed form at the table strains
     CHECK_THAT(cancelled.raw(e), Catch::Matchers::WithinRel(eq12.raw(e), 0.05));
   }
 }
+
+TEST_CASE("Eq. 12 held: two windows, each around one pole of the printed form, edged at the departure",
+          "[eq12][bond_strength][held]") {
+  const HeldEq12Strength<double> held;
+  const auto cancelled = Eq12Strength<double>::cancelled();
+  REQUIRE(held.windows().size() == 2);
+  const std::pair<double, double> poles[2] = {pole(0.0655, 0.0670), pole(0.1240, 0.1243)};
+  for (int w = 0; w < 2; ++w) {
+    const auto [from, to] = held.windows()[std::size_t(w)];
+    CAPTURE(w, from, to);
+    CHECK(from < poles[w].first);
+    CHECK(to > poles[w].second);
+    // The edges lie within one scan step (1e-6) of where |printed / cancelled - 1| crosses 10 %.
+    for (const double edge : {from, to}) {
+      const auto departure = [&](double e) { return std::abs(eq12.raw(e) / cancelled.raw(e) - 1); };
+      const double inside = edge == from ? edge : edge - 1e-6, outside = edge == from ? edge - 1e-6 : edge;
+      CHECK(departure(inside) > 0.1);
+      CHECK(departure(outside) <= 0.1);
+    }
+  }
+  CHECK_THAT(held.windows()[0].first, WithinAbs(0.0617, 5e-4));
+  CHECK_THAT(held.windows()[0].second, WithinAbs(0.0710, 5e-4));
+}
+
+TEST_CASE("Eq. 12 held: R_nb(0) inside the windows, the printed form (clamped) outside, |eps| held at 0.15",
+          "[eq12][bond_strength][held]") {
+  const HeldEq12Strength<double> held;
+  for (int k = 0; k <= 3000; ++k) {
+    const double e = 0.16 * k / 3000;
+    CAPTURE(e);
+    bool inside = false;
+    for (const auto& [from, to] : held.windows())
+      inside = inside || (std::min(e, 0.15) >= from && std::min(e, 0.15) <= to);
+    CHECK(held(e) == (inside ? 10410.0 : eq12(e)));
+    CHECK(held(-e) == held(e));
+    CHECK(within_clamp(held(e)));
+  }
+  CHECK_THROWS_AS(HeldEq12Strength<double>(0.0), invalid_parameter);
+  CHECK_THROWS_AS(HeldEq12Strength<double>(-0.1), invalid_parameter);
+}
