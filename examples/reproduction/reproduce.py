@@ -9,6 +9,7 @@ BIAXIAL the biaxial program; OUT the folder of the runs (a run whose summary.jso
 arguments is not run again); DOCS the docs folder to write reproduction.md and img/reproduction/ into."""
 import argparse
 import concurrent.futures as futures
+import contextlib
 import csv
 import json
 import math
@@ -302,13 +303,20 @@ def main():
             name, took = j.result()
             seconds[name] = took
             print(f"reproduce.py: {name} {'ran in %.0f s' % took if took else 'already there'}", file=sys.stderr)
-    wall = time.time() - start
+    # The wall time of the last invocation that ran every run (kept in OUT, so that a page regenerated from
+    # reused runs still states it).
+    record = os.path.join(o.out, "study_wall_time.json")
+    if all(seconds.values()):
+        with open(record, "w") as f:
+            json.dump({"wall_s": time.time() - start, "runs": len(runs), "jobs": o.jobs}, f)
+    with open(record) if os.path.isfile(record) else contextlib.nullcontext() as f:
+        whole = json.load(f) if f else None
     data = {k: load(o.out, k) for k in runs}
     seconds = {k: d["summary"]["wall_seconds"] for k, d in data.items()}  # each run's own, reused or not
-    write_docs(o, data, wall, seconds, inertial)
+    write_docs(o, data, whole, seconds, inertial)
 
 
-def write_docs(o, data, wall, seconds, inertial):
+def write_docs(o, data, whole, seconds, inertial):
     img = os.path.join(o.docs, "img", "reproduction")
     os.makedirs(img, exist_ok=True)
     seeds = range(1, o.seeds + 1)
@@ -323,7 +331,7 @@ def write_docs(o, data, wall, seconds, inertial):
                "deviatoric stress (MPa)", [("nonlinear (Eq. 12)", base), ("linear (10 kN)", linear)],
                "deviatoric_stress_mpa")
     # R_nb as each run handed it to the laws (stress_strain.csv's bond_strength_n), seed 1.
-    forms = (("held across the poles (default)", "base_s1", ""), ("printed, clamped", "eq12_printed_s1", "6,4"),
+    forms = (("held (default)", "base_s1", ""), ("printed, clamped", "eq12_printed_s1", "6,4"),
              ("cancelled", "eq12_cancelled_s1", "2,2"))
     svg_plot(os.path.join(img, "fig13_bond_strength.svg"), "Fig. 13: R_nb against axial strain", "axial strain (%)",
              "R_nb (N)", [(label, COLOURS[k], data[run]["table"]["axial_strain"], data[run]["table"]["bond_strength_n"],
@@ -365,12 +373,13 @@ def write_docs(o, data, wall, seconds, inertial):
         v = verdict_trend(sign(change, tolerance), paper_sign)
         # A change smaller than twice the standard error of the difference of the means is not established.
         noise = 2 * math.sqrt((sa * sa + sb * sb) / len(low))
+        spread = ""
         if paper_sign == 0 and abs(b - a) < noise:
-            v = "trend right"
+            v, spread = "trend right", " (within the seed spread)"
         elif v == "wrong" and abs(b - a) < noise:
             cause = (f"not established: the change, {b - a:+.3g}, is within twice the standard error of the "
                      f"difference over the seeds ({noise:.2g})")
-        rows.append((what, paper_text, f"{change * 100:+.1f} %", v, cause if v == "wrong" else ""))
+        rows.append((what, paper_text, f"{change * 100:+.1f} %{spread}", v, cause if v == "wrong" else ""))
 
     n_half, n_base = data["particles_3000_s1"], data["base_s1"]
     dense = ("the number of disks, which the paper does not give: bonds have fixed strengths, so the peak grows "
@@ -483,7 +492,8 @@ def write_docs(o, data, wall, seconds, inertial):
         f"({len(data)} runs, {o.jobs} at a time; a run already in `out/reproduction/` with the same arguments is "
         f"reused). The runs' own wall times add up to {sum(seconds.values()) / 60:.1f} min, and their CPU time in "
         f"the shearing to {cpu / 60:.1f} min: {cpu / 60 / o.jobs:.1f} min on {o.jobs} idle cores, plus the "
-        f"preparations (this invocation: {wall / 60:.1f} min of wall time).")
+        "preparations" + (f" (the last invocation that ran all {whole['runs']}, {whole['jobs']} at a time: "
+                          f"{whole['wall_s'] / 60:.1f} min of wall time)." if whole else "."))
     add("")
     add("Verdicts: *within 10 %* for a number; *trend right* when the sign of a change is the paper's (a change "
         "below the row's tolerance counts as none); *wrong* otherwise, with the measured cause.")
@@ -520,8 +530,10 @@ def write_docs(o, data, wall, seconds, inertial):
     add(f"Seed by seed the peak moves by {min(changes):+.1f} to {max(changes):+.1f} %; the crack count at 4 % of one "
         f"seed moves by up to {100 * max(abs(r['cracks_4_change']) for r in rate['seeds']):.0f} % either way, as the "
         "burst that follows the peak starts a little sooner or later, so the check is made on the mean over the "
-        f"seeds (standard error of its change: {100 * rate['cracks_4_change_standard_error']:.1f} %). Verdict: "
-        f"**{'converged' if rate['converged'] else 'not converged'}** by the issue's measure.")
+        f"seeds (standard error of its change: {100 * rate['cracks_4_change_standard_error']:.1f} %, the resolution "
+        "three seeds give; [biaxial.md](biaxial.md#strain-rate-inertial-number-and-time-step) has a second halving "
+        "and a change of the time step alone). Verdict: "
+        f"**{'within both bounds' if rate['converged'] else 'outside the bounds'}** on the mean over the seeds.")
     add("")
     add("## The conventions the paper leaves open (seed 1)")
     add("")
