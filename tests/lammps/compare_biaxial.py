@@ -16,8 +16,8 @@ import sys
 STRAINS = [0.005, 0.01]
 WINDOWS = [(0.02, 0.05), (0.05, 0.10), (0.10, 0.145)]
 K = 3.0  # see docs/lammps.md: seed 1's own curve lies within 1.15 s of the mean (3 runs), K leaves room beyond it
-SAME_SAMPLE = 0.01  # measured 1.3e-3
-PEAK = 0.03  # measured 0.9 %
+SAME_SAMPLE = 0.01  # measured 6e-4
+PEAK = 0.03  # measured 1.2 %
 
 
 def load(path):
