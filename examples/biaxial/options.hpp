@@ -67,6 +67,10 @@ struct Options {
 /// 0.05 to 0.3 with energy residuals <= 1e-4 (docs/img/biaxial_sweep/sweep.md); at 1 the run blows up.
 inline constexpr double stable_dt_fraction = 0.3;
 
+/// --quick: a look at the test, not a rate-converged run (what it sets unless given).
+inline constexpr int quick_particles = 1000;
+inline constexpr double quick_inertial_number = 1e-3;
+
 inline const char* to_string(Model m) { return m == Model::linear ? "linear" : "nonlinear"; }
 inline const char* to_string(Eq12Form f) {
   return f == Eq12Form::cancelled ? "cancelled" : f == Eq12Form::held ? "held" : "printed";
@@ -88,7 +92,10 @@ inline std::string usage_text() {
   return "usage: biaxial [--model nonlinear|linear] [--eta X] [--mu X] [--rolling " +
          microcontact::RollingParts::names() +
          "]\n"
-         "               [--particles N] [--seed N] [--strain-end X] [--out DIR] [--quick]\n"
+         "               [--particles N] [--seed N] [--strain-end X] [--out DIR]\n"
+         "               [--quick (" +
+         std::to_string(quick_particles) + " disks, --inertial-number " + detail::shortest(quick_inertial_number) +
+         ")]\n"
          "               [--scalar double|float] [--ledger on|off] [--dt-fraction X] [--width B | --beta X]\n"
          "               [--prepare-dt-fraction X] [--eq12 held|printed|cancelled]\n"
          "               [--stiffness contact|particle] [--eta-holds ks|kn] [--particles auto]\n"
@@ -236,8 +243,8 @@ inline Options parse_options(int argc, const char* const* argv) {
         "option --resume takes no other option but --checkpoint-every (the run's own are in its "
         "checkpoint), not " +
         run_option);
-  if (o.quick && !particles_given) o.particles = 1000;
-  if (o.quick && !rate_given) o.inertial_number = 1e-3;
+  if (o.quick && !particles_given) o.particles = quick_particles;
+  if (o.quick && !rate_given) o.inertial_number = quick_inertial_number;
   for (const auto& [option, fraction] :
        {std::pair{"--dt-fraction", o.dt_fraction}, std::pair{"--prepare-dt-fraction", o.prepare_dt_fraction}})
     if (fraction > stable_dt_fraction && !o.force)

@@ -50,13 +50,20 @@ def study_runs(seeds):
     return runs
 
 
-def default_inertial_number(biaxial):
+def inertial_number(biaxial, args):
+    """The inertial number the runs shear at: that of --inertial-number in args, else of --quick (as biaxial --help
+    states it) when args has it, else biaxial's default."""
+    if "--inertial-number" in args:
+        return float(args[args.index("--inertial-number") + 1])
     help_text = subprocess.run([biaxial, "--help"], capture_output=True, text=True).stdout
-    marker = "--inertial-number X (default "
-    at = help_text.find(marker)
-    if at < 0:
-        sys.exit(f"reproduce.py: {biaxial} --help does not state the default inertial number")
-    return float(help_text[at + len(marker):help_text.index(")", at)])
+    where = "--quick (" if "--quick" in args else "[--inertial-number X (default "
+    at = help_text.find(where)
+    at = help_text.find("--inertial-number ", at) if at >= 0 else -1
+    end = help_text.find(")", at)
+    try:
+        return float(help_text[at:end].split()[-1])
+    except (ValueError, IndexError):
+        sys.exit(f"reproduce.py: {biaxial} --help does not state the inertial number of '{where}'")
 
 
 def run_one(biaxial, out, name, args):
@@ -290,9 +297,10 @@ def main():
     o = ap.parse_args()
     if o.seeds < 3:
         sys.exit("reproduce.py: --seeds must be at least 3 (a spread needs them)")
-    inertial = default_inertial_number(o.biaxial)
+    inertial = inertial_number(o.biaxial, o.args.split())
     runs = study_runs(o.seeds)
-    runs = {k: [a if a != "HALF" else f"{inertial / 2:g}" for a in v] + o.args.split() for k, v in runs.items()}
+    # Each run's own arguments last, so that they win over those of --args.
+    runs = {k: o.args.split() + [a if a != "HALF" else f"{inertial / 2:g}" for a in v] for k, v in runs.items()}
     os.makedirs(o.out, exist_ok=True)
     start = time.time()
     order = sorted(runs, key=lambda k: ("strain-end" in " ".join(runs[k]), "halfrate" not in k))  # long ones first
