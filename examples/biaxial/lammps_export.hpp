@@ -57,10 +57,8 @@ struct LammpsRun {
 /// strain (in.biaxial.lmp's v_strain), or the linear model's constant `linear` (N).
 inline std::string lammps_strength(const Options& o, double linear) {
   if (o.model == Model::linear) return detail::shortest(linear);
-  return std::string(o.eq12 == Eq12Form::printed ? "eq12"
-                     : o.eq12 == Eq12Form::held  ? "eq12/held"
-                                                 : "eq12/cancelled") +
-         " v_strain";
+  const std::string form = o.eq12 == Eq12Form::printed ? "eq12" : std::string("eq12/") + to_string(o.eq12);
+  return form + " v_strain";
 }
 
 /// Writes DIR/sample.data (atom_style sphere: the box with room for the side walls to move out, the disks and

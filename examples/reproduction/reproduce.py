@@ -9,7 +9,6 @@ BIAXIAL the biaxial program; OUT the folder of the runs (a run whose summary.jso
 arguments is not run again); DOCS the docs folder to write reproduction.md and img/reproduction/ into."""
 import argparse
 import concurrent.futures as futures
-import contextlib
 import csv
 import json
 import math
@@ -317,8 +316,10 @@ def main():
     if all(seconds.values()):
         with open(record, "w") as f:
             json.dump({"wall_s": time.time() - start, "runs": len(runs), "jobs": o.jobs}, f)
-    with open(record) if os.path.isfile(record) else contextlib.nullcontext() as f:
-        whole = json.load(f) if f else None
+    whole = None
+    if os.path.isfile(record):
+        with open(record) as f:
+            whole = json.load(f)
     data = {k: load(o.out, k) for k in runs}
     seconds = {k: d["summary"]["wall_seconds"] for k, d in data.items()}  # each run's own, reused or not
     write_docs(o, data, whole, seconds, inertial)
