@@ -8,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include "microcontact/check.hpp"
 #include "microcontact/error.hpp"
 
 namespace microcontact {
@@ -106,6 +107,8 @@ class Eq12Strength {
 
   /// The strength handed to the laws: finite and within [floor, ceiling].
   T operator()(T strain) const noexcept {
+    if constexpr (checked)
+      if (!detail::finite_bits(strain)) detail::strain_failed("Eq12Strength", double(strain));
     const double e = std::min(std::abs(double(strain)), double(strain_limit_));
     return detail::clamp_strength(T(raw(e)), floor_, ceiling_);
   }
@@ -143,6 +146,8 @@ class HeldEq12Strength {
   }
 
   T operator()(T strain) const noexcept {
+    if constexpr (checked)
+      if (!detail::finite_bits(strain)) detail::strain_failed("HeldEq12Strength", double(strain));
     const double e = std::min(std::abs(double(strain)), double(printed_.strain_limit()));
     for (const auto& [from, to] : windows_)
       if (e >= from && e <= to) return T(printed_.raw(0));

@@ -110,6 +110,8 @@ class ContactLaw {
       detail::check<T, ContactLaw>("fn", r.fn, &s);
       detail::check<T, ContactLaw>("fs", r.fs, &s);
       detail::check<T, ContactLaw>("m", r.m, &s);
+      if constexpr (Ledger::enabled)
+        detail::check<std::decay_t<decltype(ledger.total())>, ContactLaw>("the ledger's total", ledger.total(), &s);
     }
     return r;
   }

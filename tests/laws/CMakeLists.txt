@@ -34,6 +34,24 @@ target_link_libraries(microcontact_law_check_tests
   PRIVATE microcontact::microcontact microcontact_strict Catch2::Catch2WithMain)
 catch_discover_tests(microcontact_law_check_tests PROPERTIES FAIL_REGULAR_EXPRESSION "No tests ran")
 
+# The check mode under -ffast-math: the same cases must be caught (finiteness read from the bits), and the
+# headers say at compile time that the rest of the laws' NaN handling is not reliable there (MICROCONTACT_CHECK_FAST_MATH accepts it).
+add_executable(microcontact_law_check_fast_math_tests test_check.cpp)
+target_compile_definitions(microcontact_law_check_fast_math_tests PRIVATE MICROCONTACT_CHECK MICROCONTACT_CHECK_FAST_MATH)
+target_compile_options(microcontact_law_check_fast_math_tests PRIVATE -ffast-math)
+target_link_libraries(microcontact_law_check_fast_math_tests
+  PRIVATE microcontact::microcontact microcontact_strict Catch2::Catch2WithMain)
+catch_discover_tests(microcontact_law_check_fast_math_tests TEST_PREFIX "fast-math: "
+                     PROPERTIES FAIL_REGULAR_EXPRESSION "No tests ran")
+add_test(NAME "Check mode: -ffast-math with MICROCONTACT_CHECK warns at compile time"
+         COMMAND ${CMAKE_CXX_COMPILER} -std=c++17 -fsyntax-only -ffast-math -DMICROCONTACT_CHECK
+                 -I${PROJECT_SOURCE_DIR}/include
+                 "-isystem$<JOIN:$<TARGET_PROPERTY:Eigen3::Eigen,INTERFACE_INCLUDE_DIRECTORIES>,;-isystem>"
+                 ${CMAKE_CURRENT_SOURCE_DIR}/strict_host.cpp
+         COMMAND_EXPAND_LISTS)
+set_tests_properties("Check mode: -ffast-math with MICROCONTACT_CHECK warns at compile time"
+                     PROPERTIES PASS_REGULAR_EXPRESSION "MICROCONTACT_CHECK under -ffast-math")
+
 # The contract's compile-time messages (docs/laws/parts.md): each build of contract_violation.cpp leaves one
 # member out of a part and must stop with the message that names it; without any left out it compiles.
 foreach(case "LIMIT;missing 'T limit\\(const Coupling<T>&\\) const'"

@@ -1,5 +1,5 @@
-// Built with -DMICROCONTACT_CHECK into its own executable (one program must not compile the same inline
-// functions two ways). Each case runs one update in a child process and checks that it aborts with the
+// Built with -DMICROCONTACT_CHECK into its own executable, once more with -ffast-math (one program must not compile the
+// same inline functions two ways). Each case runs one update in a child process and checks that it aborts with the
 // message naming the quantity, the law and the contact, or that a valid update passes.
 #include <sys/wait.h>
 #include <unistd.h>
@@ -7,9 +7,12 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <csignal>
+#include <cstdint>
 #include <cstdio>
+#include <cstring>
 #include <limits>
 #include <string>
+#include <utility>
 
 #include "microcontact/microcontact.hpp"
 
@@ -50,6 +53,13 @@ Outcome in_child(Body body) {
   return o;
 }
 
+/// From the bits: under -ffast-math std::isnan may be folded to false.
+bool finite_by_bits(double x) {
+  std::uint64_t bits;
+  std::memcpy(&bits, &x, sizeof bits);
+  return (bits & 0x7ff0000000000000ULL) != 0x7ff0000000000000ULL;
+}
+
 std::string address(const void* p) {
   char text[32];
   std::snprintf(text, sizeof text, "%p", p);
@@ -81,7 +91,7 @@ TEST_CASE("Check mode: disks left at the default mass 0 give a dashpot effective
   a.radius = b.radius = 1e-3;
   b.position.x() = 2e-3 - 1e-6;
   const ContactGeometry<double> g = disk_disk(a, b, 1e-7);
-  CHECK(std::isnan(g.increment.effective_mass));
+  CHECK_FALSE(finite_by_bits(g.increment.effective_mass));
   const Outcome o = in_child([&] { law.update(s, g.increment, StepContext<double>{1e-7, 1e4}); });
   CHECK(o.aborted);
   CHECK_THAT(o.err, Contains("effective_mass = nan"));
@@ -109,4 +119,34 @@ TEST_CASE("Check mode: a negative bond strength or time step is caught, and a va
   CHECK_FALSE(valid.aborted);
   CHECK(valid.status == 0);
   CHECK(valid.err.empty());
+}
+
+TEST_CASE("Check mode: an infinite ledger total is caught, though every force is finite", "[check]") {
+  const BondedContactd law;  // u_n = -1e160: F_n = -6.2e168 breaks the bond, whose energy F_n^2 / 2 K_n is inf
+  BondedContactd::State s{};
+  law.install_bond(s);
+  Increment<double> in;
+  in.overlap = -1e160;
+  const Outcome o = in_child([&] {
+    EnergyLedger<double> ledger;
+    law.update(s, in, StepContext<double>{1e-7, 1e4}, ledger);
+  });
+  CHECK(o.aborted);
+  CHECK_THAT(o.err, Contains("the ledger's total = inf"));
+}
+
+TEST_CASE("Check mode: Eq. 12 at a NaN or infinite strain aborts, naming it, rather than break bonds", "[check]") {
+  const Eq12Strength<double> eq12;
+  const HeldEq12Strength<double> held;
+  const std::pair<double, const char*> strains[] = {{std::nan(""), "nan"},
+                                                    {std::numeric_limits<double>::infinity(), "inf"}};
+  for (const auto& [strain, text] : strains) {
+    const Outcome a = in_child([&] { (void)eq12(strain); });
+    CHECK(a.aborted);
+    CHECK_THAT(a.err, Contains("strain = " + std::string(text) + " handed to Eq12Strength"));
+    const Outcome b = in_child([&] { (void)held(strain); });
+    CHECK(b.aborted);
+    CHECK_THAT(b.err, Contains("handed to HeldEq12Strength"));
+  }
+  CHECK_FALSE(in_child([&] { (void)eq12(0.01); }).aborted);
 }

@@ -155,3 +155,26 @@ TEST_CASE("Validation: a derived stiffness or product that over- or underflows n
   p.width = 1e-6;
   CHECK_NOTHROW(BondedNonlinearContactd(p));
 }
+
+TEST_CASE("Validation: values are written in their own scalar's shortest form, and a subnormal is said to be one",
+          "[validation]") {
+  Parameters<float> p;
+  p.kn = 1e38f;  // 1 / K_n = 1e-38 is subnormal in float
+  try {
+    FrictionalContactf law(p);
+    FAIL("no exception");
+  } catch (const invalid_parameter& e) {
+    const std::string what = e.what();
+    CHECK_THAT(what, Catch::Matchers::StartsWith("invalid parameter 'kn' = 1e+38: must be such that 1 / K_n"));
+    CHECK_THAT(what, Catch::Matchers::Contains("subnormal: below 1.1754944e-38)"));
+  }
+  Parameters<double> d;
+  d.mu = 0.1;
+  d.mu = -d.mu;
+  try {
+    FrictionalContactd law(d);
+    FAIL("no exception");
+  } catch (const invalid_parameter& e) {
+    CHECK_THAT(std::string(e.what()), Catch::Matchers::StartsWith("invalid parameter 'mu' = -0.1: "));
+  }
+}
