@@ -20,9 +20,11 @@
 #include <string>
 #include <vector>
 
+#include "behaviour.hpp"
 #include "checkpoint.hpp"
 #include "conventions.hpp"
 #include "dem2d/world.hpp"
+#include "feasibility.hpp"
 #include "lammps_export.hpp"
 #include "microcontact/bond_strength.hpp"
 #include "microcontact/contact_law.hpp"
@@ -176,17 +178,22 @@ int run(const Options& o) {
   using WallLaw = dem2d::FrictionlessWall<T>;
   const Law law = make_law<Law>(p, o);  // before the wall's law, which reads the same K_n
   dem2d::World<Law, WallLaw, Ledger> world(law, WallLaw(wall_parameters), settings);
-  // Only once every parameter is valid: the run's folder, or the interrupted one it continues.
   const bool resuming = !o.resume.empty();
+  check_feasible(o, law, diameters, Sand::density);
+  if (!resuming && !o.export_lammps.empty()) refuse_export_inside(o.out, o.export_lammps);
+  // Only once every parameter is valid: the run's folder, or the interrupted one it continues.
   ResultSet set(o.out, resuming ? read_checkpoint_header(o.resume + "/" + checkpoint_name).run_id : "", o.resume);
-  for (const std::string& d : set.interrupted_runs())
-    progress.note("an interrupted run's folder is left beside: continue it with --resume " + d + ", or remove it");
+  for (const std::string& note : tidy_interrupted(set)) progress.note(note);
   interruption::arm(set.out(), resuming ? "" : set.dir());
   if (resuming) interruption::defer();  // its checkpoint is there to resume again
-  RunState state{{set.run_id(), set.out(), o.command_line, 0}, {}, 0};
+  RunState state{{set.run_id(), set.out(), o.command_line, 0, fingerprint(o)}, {}, 0};
   Shearing resumed;
   if (resuming) {
-    load_checkpoint(set.file(checkpoint_name), state, resumed, world);
+    try {
+      load_checkpoint(set.file(checkpoint_name), state, resumed, world);
+    } catch (const dem2d::checkpoint_error& e) {
+      throw usage_error(std::string("option --resume: ") + e.what());
+    }
     ++state.header.resumes;
   } else {
     try {
@@ -287,13 +294,40 @@ int run(const Options& o) {
   parameters.add("width_b_m", double(p.width)).add("beta", o.width > 0 ? double(p.width) / (0.5 * mean_d) : o.beta);
   parameters.add("density_kg_per_m3", Sand::density).add("thickness_m", 1.0);
   parameters.add("confining_mpa", o.confining_mpa).add("local_damping", o.local_damping);
+  parameters.add("compaction_friction", o.compaction_friction).add("floaters", to_string(o.floaters));
   parameters.add("porosity_target", o.porosity).add("seed", (unsigned long long)o.seed);
   parameters.add("scalar", to_string(o.scalar)).add("ledger", o.ledger).add("dt_fraction", o.dt_fraction);
   parameters.add("quick", o.quick).add("strain_end", o.strain_end).add("inertial_number_target", o.inertial_number);
 
+  // Behaviour: the curve after the peak, the cracks' densest band (4 mean diameters wide), the
+  // material's dilation beside the box's, and the disks the side walls still touch (behaviour.hpp).
+  const CurveShape shape = curve_shape(sh.rows);
+  std::vector<Point2> cracks;
+  for (const auto& c : world.microcracks()) {
+    const auto [x, y] = detail::crack_place(world, c);
+    cracks.push_back({x, y});
+  }
+  const std::vector<Point2> centres = disk_centres(world);
+  const Band band = densest_band(cracks, centres, 4 * 2 * prep.mean_radius);
+  std::array<long, 4> touching{};
+  for (const auto& c : world.wall_contacts())
+    if (world.wall_law().normal_force(c.state) > T(0)) ++touching[c.j];
+  Json behaviour;
+  behaviour.add("axial_strain_at_peak", sh.rows[peak].axial_strain);
+  behaviour.add("residual_share_12_15", shape.residual_share);
+  behaviour.add("largest_drop_within_1pct", shape.largest_drop).add("largest_drop_from_strain", shape.drop_at_strain);
+  behaviour.add("crack_band_share", band.share).add("crack_band_angle_deg", band.angle_deg);
+  behaviour.add("crack_band_share_if_uniform", band.reference_share);
+  behaviour.add("volumetric_strain_box", last.volumetric_strain);
+  behaviour.add("volumetric_strain_material",
+                1 - occupied_area(centres, 4 * prep.mean_radius) / prep.occupied_area);
+  behaviour.add("side_wall_contacts", (long)(touching[left] + touching[right]));
+  behaviour.add("left_wall_contacts", touching[left]).add("right_wall_contacts", touching[right]);
+
   Json summary;
   summary.add("run_id", set.run_id()).add("resumes", (unsigned long long)state.header.resumes);
   summary.add("particles", long(particles)).add("particles_generated", prep.generated);
+  summary.add("porosity_compacted", prep.porosity_compacted).add("floating_compacted", prep.floating_compacted);
   summary.add("floating", prep.floating).add("floating_grown", prep.grown).add("floating_growth_max", prep.growth_max);
   summary.add("floating_removed", prep.removed)
       .add("floating_at_bonding", prep.floating_left)
@@ -326,7 +360,7 @@ int run(const Options& o) {
   summary.add("ns_per_particle_step", sh.seconds * 1e9 / particle_steps);
   summary.add("ns_per_particle_step_cpu", sh.cpu_seconds * 1e9 / particle_steps);
   summary.add("peak_rss_mb", peak_rss_mb());
-  summary.add("grading", grading).add("parameters", parameters);
+  summary.add("behaviour", behaviour).add("grading", grading).add("parameters", parameters);
   set.commit(summary.str());
   progress.note("done in " + std::to_string(int(wall_seconds)) + " s: peak " +
                 std::to_string(sh.rows[peak].deviatoric_stress_mpa) + " MPa at " +

@@ -27,6 +27,7 @@ enum class Scalar { float64, float32 };
 enum class Eq12Form { printed, cancelled, held };
 enum class Stiffness { contact, particle };  ///< what Table 3's 6.2e8 N/m is (docs/biaxial.md, conventions)
 enum class EtaHolds { ks, kn };              ///< which stiffness stays at 6.2e8 N/m when eta changes
+enum class FloaterRule { remove, grow, keep };  ///< disks with fewer than 2 contacts before bonding (--floaters)
 
 struct Options {
   Model model = Model::nonlinear;      ///< nonlinear: R_nb from Eq. 12 at the axial strain; linear: 10 kN
@@ -43,14 +44,16 @@ struct Options {
   double dt_fraction = 0.2;        ///< time step / smallest critical step of one contact
   double prepare_dt_fraction = 0;  ///< the same for generation and confinement; 0 = dt_fraction
   Eq12Form eq12 = Eq12Form::held;  ///< Eq. 12 held at R_nb(0) across its poles, as printed (clamped), or cancelled
-  Stiffness stiffness = Stiffness::contact;
+  Stiffness stiffness = Stiffness::particle;  ///< chosen by the search over the open inputs (docs/search.md)
   EtaHolds eta_holds = EtaHolds::ks;
   double width = 0;                 ///< contact width B, m; 0 = beta x mean radius
   double beta = 1.0;                ///< B = beta r_mean
   double inertial_number = 2.5e-4;  ///< I reached if the mean stress fell to half the confinement: sets the rate
-  double local_damping = 0.7;       ///< Cundall's local damping coefficient
+  double local_damping = 0.3;       ///< Cundall's local damping coefficient (docs/search.md)
   double confining_mpa = 0.2;
   double porosity = 0.16;                    ///< porosity the nominal disk sizes are scaled to (2D)
+  double compaction_friction = 0;            ///< friction of the isotropic compaction (before Table 3's)
+  FloaterRule floaters = FloaterRule::remove;
   std::uint64_t confinement_steps = 400000;  ///< step budget of each servo stage of the preparation
   bool force = false;                        ///< --force: accept a time-step fraction beyond stable_dt_fraction
   std::uint64_t checkpoint_every = 0;        ///< shearing steps between checkpoints; 0: none (checkpoint.hpp)
@@ -77,12 +80,19 @@ inline const char* to_string(Eq12Form f) {
 }
 inline const char* to_string(Stiffness s) { return s == Stiffness::particle ? "particle" : "contact"; }
 inline const char* to_string(EtaHolds h) { return h == EtaHolds::kn ? "kn" : "ks"; }
+inline const char* to_string(FloaterRule f) {
+  return f == FloaterRule::grow ? "grow" : f == FloaterRule::keep ? "keep" : "delete";
+}
 inline const char* to_string(Scalar s) { return s == Scalar::float32 ? "float" : "double"; }
 
 namespace detail {
+/// `v` in the fewest digits that read back as `v` (0.30000000000000004 is not written 0.3).
 inline std::string shortest(double v) {
   char text[32];
-  std::snprintf(text, sizeof text, "%g", v);
+  for (int digits = 1; digits <= 17; ++digits) {
+    std::snprintf(text, sizeof text, "%.*g", digits, v);
+    if (std::strtod(text, nullptr) == v) break;
+  }
   return text;
 }
 
@@ -102,6 +112,7 @@ inline std::string usage_text() {
          "               [--inertial-number X (default " +
          detail::shortest(Options{}.inertial_number) +
          ")] [--damping X] [--confining MPA] [--porosity X] [--force]\n"
+         "               [--compaction-friction X] [--floaters delete|grow|keep]\n"
          "               [--confinement-steps N] [--export-lammps DIR] [--checkpoint-every STEPS]\n"
          "       biaxial --resume DIR [--checkpoint-every STEPS]\n"
          "The paper's biaxial test (An et al. 2018, section 2.4); see docs/biaxial.md.\n";
@@ -139,11 +150,23 @@ inline Options parse_options(int argc, const char* const* argv) {
   o.command_line.assign(argv + std::min(argc, 1), argv + argc);
   bool particles_given = false, rate_given = false;
   std::string run_option;  // one that --resume does not take
+  std::vector<std::string> given;
   for (int i = 1; i < argc; ++i) {
     const std::string option = argv[i];
+    if (std::find(given.begin(), given.end(), option) != given.end())
+      throw usage_error("option " + option + " is given twice: give each option once");
+    given.push_back(option);
     const auto value = [&]() -> std::string {
       if (i + 1 >= argc) throw usage_error("option " + option + " needs a value");
       return argv[++i];
+    };
+    // A folder's name that starts with '-' is an option left without its value (--out --quick).
+    const auto folder = [&]() -> std::string {
+      const std::string text = value();
+      if (text.empty() || text[0] == '-')
+        throw usage_error("option " + option + ": '" + text +
+                          "' is not a folder's name (a folder whose name starts with '-' is written ./" + text + ")");
+      return text;
     };
     const auto number = [&](const char* range, auto ok) {
       const std::string text = value();
@@ -194,8 +217,7 @@ inline Options parse_options(int argc, const char* const* argv) {
     } else if (option == "--strain-end") {
       o.strain_end = number("in (0, 0.3]", [](double v) { return v > 0 && v <= 0.3; });
     } else if (option == "--out") {
-      o.out = value();
-      detail::require(!o.out.empty(), option, o.out, "a directory name");
+      o.out = folder();
     } else if (option == "--dt-fraction") {
       o.dt_fraction = number("in (0, 1]", [](double v) { return v > 0 && v <= 1; });
     } else if (option == "--prepare-dt-fraction") {
@@ -222,18 +244,21 @@ inline Options parse_options(int argc, const char* const* argv) {
       o.confining_mpa = number("> 0 (MPa)", [](double v) { return v > 0; });
     } else if (option == "--porosity") {
       o.porosity = number("in [0.1, 0.5]", [](double v) { return v >= 0.1 && v <= 0.5; });
+    } else if (option == "--compaction-friction") {
+      o.compaction_friction = number("in [0, 1]", [](double v) { return v >= 0 && v <= 1; });
+    } else if (option == "--floaters") {
+      o.floaters = parse_choice<FloaterRule>(
+          option, value(), {{"delete", FloaterRule::remove}, {"grow", FloaterRule::grow}, {"keep", FloaterRule::keep}});
     } else if (option == "--confinement-steps") {
       o.confinement_steps = std::uint64_t(
           number("an integer in [2000, 1e8]", [](double v) { return v >= 2000 && v <= 1e8 && v == std::floor(v); }));
     } else if (option == "--export-lammps") {
-      o.export_lammps = value();
-      detail::require(!o.export_lammps.empty(), option, o.export_lammps, "a directory name");
+      o.export_lammps = folder();
     } else if (option == "--checkpoint-every") {
       o.checkpoint_every = std::uint64_t(number("an integer in [1, 1e12] (shearing steps)",
                                                 [](double v) { return v >= 1 && v <= 1e12 && v == std::floor(v); }));
     } else if (option == "--resume") {
-      o.resume = value();
-      detail::require(!o.resume.empty(), option, o.resume, "a directory name");
+      o.resume = folder();
     } else {
       throw usage_error("unknown option '" + option + "'");
     }
@@ -243,6 +268,9 @@ inline Options parse_options(int argc, const char* const* argv) {
         "option --resume takes no other option but --checkpoint-every (the run's own are in its "
         "checkpoint), not " +
         run_option);
+  if (std::find(given.begin(), given.end(), "--width") != given.end() &&
+      std::find(given.begin(), given.end(), "--beta") != given.end())
+    throw usage_error("options --width and --beta both set the contact width B: give one");
   if (o.quick && !particles_given) o.particles = quick_particles;
   if (o.quick && !rate_given) o.inertial_number = quick_inertial_number;
   for (const auto& [option, fraction] :

@@ -14,6 +14,7 @@
 #include <type_traits>
 #include <vector>
 
+#include "behaviour.hpp"
 #include "conventions.hpp"
 #include "dem2d/world.hpp"
 #include "grading.hpp"
@@ -51,12 +52,15 @@ struct Preparation {
   double unbalanced_ratio = 1;          ///< at the end of confinement: mean resultant / mean contact force
   double stress_error = 1;              ///< at the end of confinement: max |sigma_wall / sigma_c - 1|
   std::uint64_t confinement_steps = 0;  ///< steps of the servo stages (2 and after 3)
-  int floating = 0;                     ///< disks with fewer than 2 contacts after the first confinement
+  int floating_compacted = 0;           ///< disks with fewer than 2 contacts after the compaction (stage 2a)
+  double porosity_compacted = 0;        ///< after the compaction (stage 2a)
+  int floating = 0;                     ///< disks with fewer than 2 contacts after the confinement with friction
   int grown = 0;                        ///< floating disks grown until they carried 2 contacts
   double growth_max = 1;                ///< the largest radius growth of a floating disk
   double coordination = 0;              ///< mean contacts per disk (walls included) when bonds are installed
   int floating_left = 0;                ///< disks with fewer than 2 contacts when bonds are installed
   bool confined = false;                ///< the confinement met its tolerance
+  double occupied_area = 0;             ///< m^2, when bonds are installed (behaviour.hpp, cells of 2 mean diameters)
 };
 
 /// A preparation that did not reach its target: main() exits with status 5 and shears nothing.
@@ -121,6 +125,33 @@ inline std::string not_confined(const Preparation& prep, std::uint64_t max_steps
                 "--confinement-steps or check the parameters",
                 (unsigned long long)max_steps, prep.stress_error, prep.unbalanced_ratio);
   return text;
+}
+
+/// Disks with fewer than 2 contacts (disks or walls): PFC's floaters.
+template <class World>
+int count_floating(const World& w) {
+  int n = 0;
+  for (const int c : w.coordination()) n += c < 2;
+  return n;
+}
+
+/// 1 - disk area / box area (2D).
+template <class World>
+double porosity(const World& w) {
+  double area = 0;
+  for (const auto r : w.particles().radius) area += 3.14159265358979323846 * double(r) * double(r);
+  const BoxState box = measure_box(w);
+  return 1 - area / (box.width * box.height);
+}
+
+/// Stage 3, `--floaters delete`: every floating disk removed; counts go to `prep`.
+template <class World>
+void remove_floaters(World& world, Preparation& prep) {
+  const std::vector<int> n = world.coordination();
+  std::vector<bool> remove(n.size());
+  for (std::size_t i = 0; i < n.size(); ++i)
+    if (n[i] < 2) remove[i] = true, ++prep.removed;
+  if (prep.removed > 0) world.remove_particles(remove);
 }
 
 /// The radius at which disk i touches its second nearest neighbour (disk or wall) with `overlap`, m.
@@ -209,12 +240,13 @@ inline std::vector<double> sample_diameters(const Options& o) {
 
 /// Runs stages 1-4 into `world` (empty on entry, its laws and settings chosen by the caller):
 /// (1) disks drawn from the grading, scaled to fill the box at `o.porosity`, placed at random with
-/// radii shrunk to an area fraction of 0.45, then grown back (radius expansion, frictionless, in the
-/// fixed box) until the walls feel the confining pressure; (2) servo walls hold `o.confining_mpa`
-/// on all four sides with friction on; (3) floating disks grown until they carry contacts
-/// (detail::grow_floaters), and the servo again until every wall's stress, averaged over a window,
-/// is within 1 % and the unbalanced-force ratio below 1 % (detail::confine), else preparation_error;
-/// (4) a bond on every disk-disk contact.
+/// radii shrunk to an area fraction of 0.45, then grown back (radius expansion in the fixed box, at
+/// `o.compaction_friction`) until the walls feel the confining pressure; (2a) servo walls hold
+/// `o.confining_mpa` on all four sides at the compaction friction until equilibrium: every wall's
+/// stress, averaged over a window, within 1 % and the unbalanced-force ratio below 1 %
+/// (detail::confine); (2b) the same with the run's laws (Table 3 friction); (3) the floating disks
+/// deleted, grown until they carry contacts (detail::grow_floaters) or kept (`o.floaters`), and the
+/// servo to equilibrium again, else preparation_error; (4) a bond on every disk-disk contact.
 template <class World>
 Preparation prepare(World& world, const Options& o, const std::vector<double>& d, Progress& progress) {
   using T = typename World::Scalar;
@@ -247,19 +279,22 @@ Preparation prepare(World& world, const Options& o, const std::vector<double>& d
             double(std::min(microcontact::critical_time_step(small, small, world.pair_law()),
                             microcontact::critical_time_step(small, microcontact::Body<T>::wall(), world.wall_law())));
 
-  // Stage 1b: equilibrium by radius expansion in the fixed box, frictionless (dense and isotropic).
-  using Frictionless = microcontact::ContactLaw<T, microcontact::LinearNormal, microcontact::NoTangential>;
-  microcontact::Parameters<T> frictionless;
-  frictionless.kn = world.pair_law().normal_stiffness();
+  // Stage 1b: radius expansion in the fixed box at the compaction friction, until the walls feel the
+  // confining pressure.
+  using Compaction = microcontact::ContactLaw<T, microcontact::LinearNormal, microcontact::CoulombTangential>;
+  microcontact::Parameters<T> compaction;
+  compaction.kn = world.pair_law().normal_stiffness();
+  compaction.ks = compaction.kn;
+  compaction.mu = T(o.compaction_friction);
   dem2d::Settings<T> settings = world.settings();
   settings.time_step = T(prep.dt);
-  dem2d::World<Frictionless, Frictionless> gen{Frictionless{frictionless}, Frictionless{frictionless}, settings};
+  dem2d::World<Compaction, Compaction> gen{Compaction{compaction}, Compaction{compaction}, settings};
   for (std::size_t i = 0; i < r.size(); ++i) gen.add_disk(T(at[i].x), T(at[i].y), T(r[i]), T(Sand::density));
   add_box(gen, Sand::width, Sand::height);
   const double target = o.confining_mpa * 1e6;
   const int chunk = 20;                                             // steps between radius updates
   const double fast = std::pow(1 / shrink, double(chunk) / 15000);  // full size in about 15,000 steps
-  const double slow = 1 + 0.2 * target * double(world.settings().thickness) / double(frictionless.kn);
+  const double slow = 1 + 0.2 * target * double(world.settings().thickness) / double(compaction.kn);
   double grown = 1;
   progress.stage("expansion");
   for (std::uint64_t k = 0;; k += chunk) {
@@ -276,30 +311,42 @@ Preparation prepare(World& world, const Options& o, const std::vector<double>& d
     if (k > 1000000) throw std::runtime_error("radius expansion did not reach the confining pressure");
   }
   prep.expansion = grown * shrink;
+
+  // The servo's speed limit: a tenth of a typical contact overlap (sigma_c d_mean t / K_n) per step,
+  // a guard against a wall with few contacts, well above what the gain asks once the walls are loaded.
+  const double overlap = target * 2 * detail::mean_radius(gen) * double(world.settings().thickness) /
+                         double(world.wall_law().normal_stiffness());
+  const auto confine = [&](auto& w, std::uint64_t max_steps) {
+    progress.stage("confinement");
+    for (std::size_t k = 0; k < 4; ++k) detail::set_servo(w, k, target, 0.1 * overlap / prep.dt);
+    return detail::confine(w, target, max_steps, prep,
+                           [&](std::uint64_t k) { progress.update(double(k) / double(max_steps), k, 0); });
+  };
+  // Stage 2a: isotropic compaction by the servo walls at the compaction friction, to equilibrium: the
+  // packing settles as dense as that friction lets it (frictionless: random close packing).
+  confine(gen, o.confinement_steps);
+  prep.floating_compacted = detail::count_floating(gen);
+  prep.porosity_compacted = detail::porosity(gen);
   prep.steps += gen.steps();
 
-  // Stage 2: isotropic confinement by servo walls, with the run's laws (friction on, no bonds yet).
+  // Stage 2b: the run's laws (Table 3 friction, no bonds yet), servo walls to equilibrium again.
   const auto& gp = gen.particles();
   for (std::size_t i = 0; i < gp.size(); ++i) world.add_disk(gp.x[i], gp.y[i], gp.radius[i], T(Sand::density));
   add_box(world, Sand::width, Sand::height);
+  for (std::size_t k = 0; k < 4; ++k) world.walls()[k].point = gen.walls()[k].point;
   prep.dt = o.preparation_dt_fraction() * double(world.critical_time_step());
   world.settings().time_step = T(prep.dt);
-  // The servo's speed limit: a tenth of a typical contact overlap (sigma_c d_mean t / K_n) per step,
-  // a guard against a wall with few contacts, well above what the gain asks once the walls are loaded.
-  const double overlap = target * 2 * detail::mean_radius(world) * double(world.settings().thickness) /
-                         double(world.wall_law().normal_stiffness());
-  for (std::size_t w = 0; w < 4; ++w) detail::set_servo(world, w, target, 0.1 * overlap / prep.dt);
-  const auto confine = [&](std::uint64_t max_steps) {
-    progress.stage("confinement");
-    return detail::confine(world, target, max_steps, prep,
-                           [&](std::uint64_t k) { progress.update(double(k) / double(max_steps), k, 0); });
-  };
-  confine(o.confinement_steps);
+  confine(world, o.confinement_steps);
 
-  // Stage 3: floating disks grown until they carry contacts; the few that cannot are removed.
+  // Stage 3: the floating disks (fewer than 2 contacts) deleted, grown until they carry contacts, or kept.
   progress.stage("floaters");
-  detail::grow_floaters(world, prep, overlap);
-  if (!confine(o.confinement_steps)) throw preparation_error(detail::not_confined(prep, o.confinement_steps));
+  prep.floating = detail::count_floating(world);
+  if (o.floaters == FloaterRule::grow) {
+    detail::grow_floaters(world, prep, overlap);
+  } else if (o.floaters == FloaterRule::remove) {
+    detail::remove_floaters(world, prep);
+  }
+  if (!confine(world, o.confinement_steps)) throw preparation_error(detail::not_confined(prep, o.confinement_steps));
 
   // Stage 4: bonds on all contacts.
   prep.bonded = world.install_bonds(T(0));
@@ -318,6 +365,7 @@ Preparation prepare(World& world, const Options& o, const std::vector<double>& d
   for (const int n : world.coordination()) contacts += n, prep.floating_left += n < 2;
   prep.coordination = contacts / double(p.size());
   prep.mean_radius = radius / double(p.size());
+  prep.occupied_area = occupied_area(disk_centres(world), 4 * prep.mean_radius);
   prep.steps += world.steps();
   prep.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return prep;

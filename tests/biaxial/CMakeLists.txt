@@ -1,5 +1,5 @@
 # tests/biaxial: the grading and placement units, and the biaxial example end to end (quick mode).
-add_executable(biaxial_unit_tests test_grading.cpp)
+add_executable(biaxial_unit_tests test_grading.cpp test_behaviour.cpp)
 target_include_directories(biaxial_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/examples/biaxial)
 target_link_libraries(biaxial_unit_tests PRIVATE microcontact::microcontact microcontact_strict Catch2::Catch2WithMain)
 catch_discover_tests(biaxial_unit_tests PROPERTIES FAIL_REGULAR_EXPRESSION "No tests ran")
@@ -24,7 +24,8 @@ if(TARGET biaxial)
           "--dt-fraction;2;--dt-fraction" "--model;quadratic;--model" "--seed;-3;--seed" "--mu;abc;--mu"
           "--dt-fraction;0.5;--dt-fraction: 0.5 is beyond the largest fraction measured stable, 0.3 (add --force"
           "--prepare-dt-fraction;1;--prepare-dt-fraction: 1 is beyond" "--seed;99999999999999999999999;--seed"
-          "--seed;+5;--seed" "--eta;1e308;option --eta (K_n = eta x 6.2e8 N/m): invalid parameter 'kn' = inf")
+          "--seed;+5;--seed" "--floaters;shrink;--floaters: 'shrink' must be one of delete|grow|keep"
+          "--compaction-friction;-0.1;--compaction-friction" "--eta;1e308;option --eta (K_n = eta x 6.2e8 N/m): invalid parameter 'kn' = inf")
     list(GET case 0 option)
     list(GET case 1 value)
     list(GET case 2 named)
@@ -33,8 +34,10 @@ if(TARGET biaxial)
              COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:biaxial> "-DARGS=${option};${value}" -DSTATUS=2
                      -DMESSAGE=${named} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/never -P ${expect_failure})
   endforeach()
-  # The prepared sample (floating disks grown, confinement converged) over seeds, mu and eta.
-  foreach(case "seed1;--seed;1" "seed2;--seed;2" "mu01;--mu;0.1" "mu05_seed3;--mu;0.5;--seed;3" "eta15;--eta;1.5")
+  # The prepared sample (floating disks treated by the rule, confinement converged) over seeds, mu, eta,
+  # the floater rules and a compaction with friction.
+  foreach(case "seed1;--seed;1" "seed2;--seed;2" "mu01;--mu;0.1" "mu05_seed3;--mu;0.5;--seed;3" "eta15;--eta;1.5"
+          "grow;--floaters;grow" "keep;--floaters;keep" "compaction03_keep;--compaction-friction;0.3;--floaters;keep")
     list(POP_FRONT case id)
     add_test(NAME biaxial.preparation.${id}
              COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/check_preparation.py $<TARGET_FILE:biaxial>
@@ -53,6 +56,32 @@ if(TARGET biaxial)
              COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/interruptions.py ${mode} $<TARGET_FILE:biaxial>
                      ${CMAKE_CURRENT_BINARY_DIR}/interruptions_${mode})
     set_tests_properties(biaxial.interruptions.${mode} PROPERTIES TIMEOUT 300)
+  endforeach()
+  # Bad command lines of several arguments, and options whose derived rate, step count or overlap
+  # cannot give a result: exit 2, the options named, nothing left (ID|ARGS separated by commas|MESSAGE).
+  foreach(case
+      "inertial1e300|--quick,--particles,100,--inertial-number,1e-300|options --inertial-number, --strain-end and --confining (1e-300,"
+      "strainend1e13|--quick,--particles,100,--strain-end,1e-13|option --strain-end: 1e-13 is too small a strain for this run"
+      "confining1e300|--quick,--particles,100,--confining,1e300|options --confining and --eta (1e+300 MPa"
+      "eta1e300|--quick,--particles,100,--eta,1e-300|the confinement needs overlaps of"
+      "floatconfining1e30|--quick,--particles,100,--scalar,float,--confining,1e30|options --confining and --eta (1e+30 MPa"
+      "seedtwice|--seed,1,--seed,2|option --seed is given twice: give each option once"
+      "betawidth|--beta,1,--width,1e-4|options --width and --beta both set the contact width B: give one"
+      "outoption|--out,--quick|option --out: '--quick' is not a folder's name (a folder whose name starts with '-' is written ./--quick)"
+      "dtdigits|--dt-fraction,0.30000000000000004|option --dt-fraction: 0.30000000000000004 is beyond the largest fraction measured stable, 0.3 (add --force")
+    string(REGEX MATCH "^([^|]*)\\|([^|]*)\\|(.*)$" matched "${case}")
+    string(REPLACE "," ";" args "${CMAKE_MATCH_2}")
+    add_test(NAME biaxial.bad_option.${CMAKE_MATCH_1}
+             COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:biaxial> "-DARGS=${args}" -DSTATUS=2
+                     "-DMESSAGE=${CMAKE_MATCH_3}" -DOUT=${CMAKE_CURRENT_BINARY_DIR}/never -P ${expect_failure})
+  endforeach()
+  # Lose nothing, report the truth (lose_nothing.py, docs/robustness.md): each case on a small sample.
+  foreach(case float-rate export-inside-out foreign-summary symlink-out commit-kill partial-folders
+          changed-parameters other-build mount-point)
+    add_test(NAME biaxial.lose_nothing.${case}
+             COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/lose_nothing.py ${case} $<TARGET_FILE:biaxial>
+                     ${CMAKE_CURRENT_BINARY_DIR}/lose_nothing_${case})
+    set_tests_properties(biaxial.lose_nothing.${case} PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
   endforeach()
   # An unstable run (forced past the stable step) fails its own check: exit 3, its outputs kept.
   add_test(NAME biaxial.self_check.unstable

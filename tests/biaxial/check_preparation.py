@@ -1,9 +1,12 @@
 #!/usr/bin/env python3
 """Runs `EXE ARGS... --strain-end 0.001 --out OUT` (the preparation and a few shearing steps) and checks
-the sample it prepared (docs/biaxial.md, "The procedure"): floating disks grown, not deleted (at most
-1 % removed, the paper's "a few"), at most 1 % still floating when the bonds go in, every wall's stress
-within 1 % of the confinement and the unbalanced-force ratio below 1 %, a jammed network (mean
-coordination at least 3, porosity in [0.1, 0.3]). Exit 1 with the reasons."""
+the sample it prepared (docs/biaxial.md, "The procedure"): the floating disks treated by the run's rule
+(`delete`: all removed, none grown; `grow`: grown, at most 1 % removed; `keep`: none touched), at most
+7 % of the disks deleted after a frictionless compaction (the rattlers of a random close packing,
+about 5 %, and 3 standard deviations of their count on 1000 disks), at most 1 % still floating when
+the bonds go in under `delete` and `grow`, every wall's stress within 1 % of the confinement and the
+unbalanced-force ratio below 1 %, a jammed network (porosity in [0.1, 0.3]; mean coordination at
+least 3 once the floaters are eliminated). Exit 1 with the reasons."""
 import json
 import os
 import subprocess
@@ -23,13 +26,24 @@ def main(exe, out, args):
         if not ok:
             problems.append(message)
 
-    check(s["floating_removed"] <= 0.01 * n, f"{s['floating_removed']} of {n} disks removed (more than 1 %)")
-    check(s["floating_at_bonding"] <= 0.01 * s["particles"], f"{s['floating_at_bonding']} disks floating at bonding")
-    check(s["floating_grown"] >= s["floating"] - s["floating_removed"], "floating disks neither grown nor removed")
+    rule = s["parameters"]["floaters"]
+    removed, grown, floating = s["floating_removed"], s["floating_grown"], s["floating"]
+    check(s["particles"] == n - removed, f"{s['particles']} disks kept of {n} generated with {removed} removed")
+    if rule == "delete":
+        check(removed == floating and grown == 0, f"delete: {floating} floating, {removed} removed, {grown} grown")
+    elif rule == "grow":
+        check(removed <= 0.01 * n, f"grow: {removed} of {n} disks removed (more than 1 %)")
+        check(grown >= floating - removed, "grow: floating disks neither grown nor removed")
+    else:
+        check(removed == 0 and grown == 0, f"keep: {removed} removed, {grown} grown")
+    if rule == "delete" and s["parameters"]["compaction_friction"] == 0:
+        check(removed <= 0.07 * n, f"{removed} of {n} disks deleted (more than 7 %)")
+    if rule != "keep":
+        check(s["floating_at_bonding"] <= 0.01 * s["particles"], f"{s['floating_at_bonding']} disks floating at bonding")
+        check(s["coordination_number"] >= 3, f"coordination number {s['coordination_number']} below 3")
     check(s["confinement_converged"] is True, "confinement_converged is not true")
     check(s["confinement_stress_error"] < 0.01, f"wall stress error {s['confinement_stress_error']}")
     check(s["confinement_unbalanced_ratio"] < 0.01, f"unbalanced ratio {s['confinement_unbalanced_ratio']}")
-    check(s["coordination_number"] >= 3, f"coordination number {s['coordination_number']} below 3")
     check(0.1 <= s["porosity"] <= 0.3, f"porosity {s['porosity']}")
     return problems
 
