@@ -22,7 +22,8 @@ import time
 # ---- the runs -----------------------------------------------------------------------------------------
 
 
-RATE_CHECK_END = "0.045"
+RATE_CHECK_END = "0.08"  # past the peak (about 6 %) and its drop
+RATE_CHECK_CRACKS = 0.075  # the crack count is compared here, once the burst after the peak is over
 
 
 def study_runs(seeds):
@@ -35,15 +36,14 @@ def study_runs(seeds):
             runs[f"eta{eta}_s{s}"] = ["--seed", str(s), "--eta", eta]
         for mu in ("0.1", "0.5"):
             runs[f"mu{mu}_s{s}"] = ["--seed", str(s), "--mu", mu]
-    # The rate check: the default rate halved, on every seed, to past the peak and 4 % (a run's rows do not depend
-    # on where it stops, for any --strain-end of 1 % or more: the half-rate runs are the first part of full ones).
+    # The rate check: the default rate halved, on every seed, to past the peak and its drop (a run's rows do not
+    # depend on where it stops, for any --strain-end of 1 % or more: the half-rate runs are the first part of full ones).
     for s in range(1, seeds + 1):
         runs[f"halfrate_s{s}"] = ["--seed", str(s), "--inertial-number", "HALF", "--strain-end", RATE_CHECK_END]
-    # The conventions the paper leaves open, each against base_s1 (to past the peak where only it is asked).
-    runs["particle_stiffness_s1"] = ["--seed", "1", "--stiffness", "particle", "--strain-end", "0.08"]
-    runs["eta1.5_holds_kn_s1"] = ["--seed", "1", "--eta", "1.5", "--eta-holds", "kn", "--strain-end", "0.05"]
-    runs["particles_auto_s1"] = ["--seed", "1", "--particles", "auto", "--strain-end", "0.05"]
-    runs["particles_3000_s1"] = ["--seed", "1", "--particles", "3000", "--strain-end", "0.05"]
+    # The conventions the paper leaves open that the search (search.py) does not vary, each against base_s1.
+    runs["eta1.5_holds_kn_s1"] = ["--seed", "1", "--eta", "1.5", "--eta-holds", "kn", "--strain-end", "0.08"]
+    runs["floaters_grow_s1"] = ["--seed", "1", "--floaters", "grow"]
+    runs["rolling_nonlinear_s1"] = ["--seed", "1", "--rolling", "nonlinear"]
     runs["eq12_printed_s1"] = ["--seed", "1", "--eq12", "printed"]
     runs["eq12_cancelled_s1"] = ["--seed", "1", "--eq12", "cancelled"]
     return runs
@@ -143,6 +143,29 @@ def yield_strain(run):
         if n >= 0.01 * bonds:
             return s
     return float("nan")
+
+
+def behaviour(key):
+    return lambda run: run["summary"]["behaviour"][key]
+
+
+def band_ratio(run):
+    """How much denser the cracks' densest band is than if they were spread like the disks."""
+    b = run["summary"]["behaviour"]
+    return b["crack_band_share"] / max(b["crack_band_share_if_uniform"], 1e-12)
+
+
+def drop_anatomy(run):
+    """Where the energy goes in the largest drop after the peak: from the peak row to 1 % of strain after it."""
+    t = run["table"]
+    x = t["axial_strain"]
+    i = max(range(len(x)), key=lambda k: t["deviatoric_stress_mpa"][k])
+    j = max(k for k in range(len(x)) if x[k] <= x[i] + 0.01 + 1e-9)
+    d = lambda c: t[c][j] - t[c][i]
+    return {"strain_energy_at_peak": t["e_strain"][i], "strain_energy_released": -d("e_strain"),
+            "bond_energy_released": d("e_bond"), "friction": d("e_friction"), "rolling": d("e_rolling"),
+            "damping": d("e_damping"), "boundary": d("e_boundary"), "cracks": d("microcracks"),
+            "cracks_share": d("microcracks") / max(t["microcracks"][-1], 1)}
 
 
 def stats(values):
@@ -249,20 +272,22 @@ def energy_plot(path, title, groups):
 
 
 def rate_check(base, half, inertial):
-    """The default rate against half of it, seed by seed and on the mean over the seeds."""
-    c4 = lambda r: r["summary"]["microcracks_at_strain_percent"]["04"]
+    """The default rate against half of it, seed by seed and on the mean over the seeds: the peak, and the crack
+    count at RATE_CHECK_CRACKS."""
+    count = lambda r: at_strain(r, "microcracks", RATE_CHECK_CRACKS)
     seeds = [{"seed": b["summary"]["parameters"]["seed"], "peak_mpa": [peak(b), peak(h)],
-              "peak_change": peak(h) / peak(b) - 1, "cracks_4": [c4(b), c4(h)], "cracks_4_change": c4(h) / c4(b) - 1}
-             for b, h in zip(base, half)]
+              "peak_change": peak(h) / peak(b) - 1, "cracks": [count(b), count(h)],
+              "cracks_change": count(h) / count(b) - 1 if count(b) else float("nan")} for b, h in zip(base, half)]
     mean = lambda f, runs: statistics.fmean(f(r) for r in runs)
     peaks = [mean(peak, base), mean(peak, half)]
-    cracks = [mean(c4, base), mean(c4, half)]
-    differences = [c4(h) - c4(b) for b, h in zip(base, half)]
+    cracks = [mean(count, base), mean(count, half)]
+    differences = [count(h) - count(b) for b, h in zip(base, half)]
     out = {"inertial_number": inertial, "half": inertial / 2, "seeds": seeds, "peak_mpa": peaks,
-           "peak_change": peaks[1] / peaks[0] - 1, "cracks_4": cracks, "cracks_4_change": cracks[1] / cracks[0] - 1,
-           "cracks_4_change_standard_error": statistics.stdev(differences) / math.sqrt(len(differences)) / cracks[0],
-           "targets": {"peak_change": 0.02, "cracks_4_change": 0.05}}
-    out["converged"] = abs(out["peak_change"]) < 0.02 and abs(out["cracks_4_change"]) < 0.05
+           "peak_change": peaks[1] / peaks[0] - 1, "cracks_at_strain": RATE_CHECK_CRACKS, "cracks": cracks,
+           "cracks_change": cracks[1] / cracks[0] - 1,
+           "cracks_change_standard_error": statistics.stdev(differences) / math.sqrt(len(differences)) / cracks[0],
+           "targets": {"peak_change": 0.02, "cracks_change": 0.05}}
+    out["converged"] = abs(out["peak_change"]) < 0.02 and abs(out["cracks_change"]) < 0.05
     return out
 
 
@@ -390,12 +415,12 @@ def write_docs(o, data, whole, seconds, inertial):
                      f"difference over the seeds ({noise:.2g})")
         rows.append((what, paper_text, f"{change * 100:+.1f} %{spread}", v, cause if v == "wrong" else ""))
 
-    n_half, n_base = data["particles_3000_s1"], data["base_s1"]
-    dense = ("the number of disks, which the paper does not give: bonds have fixed strengths, so the peak grows "
-             "with the bonds per unit length (seed 1: %.1f MPa with %d disks, %.1f MPa with %d; %.2f contacts a "
-             "disk, all bonded)" % (peak(n_half), n_half["summary"]["particles_generated"], peak(n_base),
-                                    n_base["summary"]["particles_generated"],
-                                    n_base["summary"]["coordination_number"]))
+    n_base = data["base_s1"]["summary"]
+    dense = ("the bonds' fixed strengths: the peak grows with the bonds per unit length of the sample, as the square "
+             "root of the bond count at a given packing; no dense preparation of the search (a frictionless "
+             "compaction, floaters eliminated) reaches 6.7 MPa with twice the paper's 1940 cracks in bonds, and the "
+             "loose ones that come near delete 13-14 %% of their disks ([search.md](search.md); seed 1: %d bonds, "
+             "%.2f contacts a disk)" % (n_base["contacts_bonded_initial"], n_base["coordination_number"]))
     value_row("peak deviatoric stress, eta 1, mu 0.3 (Fig. 17)", 6.7, base, peak, "MPa", dense)
     value_row("peak deviatoric stress, eta 1.5 (Fig. 17)", 8.5, eta["1.5"], peak, "MPa", dense)
     value_row("peak deviatoric stress, mu 0.1 (Fig. 18)", 6.2, mu["0.1"], peak, "MPa", dense)
@@ -425,21 +450,49 @@ def write_docs(o, data, whole, seconds, inertial):
     trend_row("residual stress, linear to nonlinear (Fig. 12)", "nonlinear above linear", 1, linear, base, residual,
               0.02, "%.0f %% of the bonds are broken at 15 %% strain with the nonlinear model, %.0f %% with the "
               "linear one (R_nb 10 kN)" % (broken(base), broken(linear)))
+    def behaviour_row(what, paper_text, runs, f, ok, text, cause=""):
+        mean, sd = m(runs, f)
+        good = ok(mean)
+        rows.append((what, paper_text, text(mean, sd), "trend right" if good else "wrong", "" if good else cause))
+
+    pct = lambda mean, sd: f"{100 * mean:.2f} ± {100 * sd:.2f} %"
+    share = lambda mean, sd: f"{mean:.2f} ± {sd:.2f} of the peak"
+    snap = ("a snap-through: the strain energy stored in the whole sample at the peak is released at once into "
+            "the sliding bands, many times what the bonds that break hold ([below](#why-the-sample-snaps))")
+    behaviour_row("strain at the peak", "where R_nb changes dramatically (Eq. 12's poles: 6.2-7.1 %)", base,
+                  peak_strain, lambda v: 0.055 <= v <= 0.075, pct,
+                  "the peak is set by the sample's stiffness and the bonds' strengths, not by Eq. 12, which is held")
+    behaviour_row("residual stress over 12-15 %", "little change: a large share of the peak", base,
+                  behaviour("residual_share_12_15"), lambda v: v >= 0.5, share, snap)
+    behaviour_row("softening: largest fall within 1 % of strain after the peak", "gradual", base,
+                  behaviour("largest_drop_within_1pct"), lambda v: v <= 0.3, share, snap)
+    behaviour_row("shear bands at 15 % (Figs. 14-15): cracks in the densest band 4 mean diameters wide, over the "
+                  "share if they were spread like the disks", "several bands, one thick", base, band_ratio,
+                  lambda v: v >= 2, lambda mean, sd: f"{mean:.1f} ± {sd:.1f} times", "no band")
+    before = m(base, lambda r: at_strain(r, "microcracks", 0.8 * peak_strain(r)))[0]
     value_row("microcracks at 4 % (Fig. 16)", 232, base, cracks("04"), "",
-              "the peak comes at %.1f %% here: 4 %% is past it, where the cracks multiply" %
-              (100 * m(base, peak_strain)[0]))
+              "the peak comes at %.1f %% here; a bonded sample of Table 3's brittle bonds cracks little before it "
+              "(%.0f cracks at 0.8 of the peak strain) and then bursts" % (100 * m(base, peak_strain)[0], before))
     printed = data["eq12_printed_s1"]["summary"]["microcracks_at_strain_percent"]
-    after = m(base, lambda r: cracks("15")(r) / cracks("04")(r) - 1)[0]
-    window = ("fewer bonds break after the peak's burst: from 4 to 15 %% the count grows by %.0f %% here, by %.0f %% "
-              "in the paper (with Eq. 12 as printed, which falls to 0 at 6.6 %% strain, seed 1 has %d at 9 %% and %d "
-              "at 15 %%)" % (100 * after, 100 * (1940 / 232 - 1), printed["09"], printed["15"]))
+    window = ("most bonds never break: from 4 to 15 %% the count goes from %.0f to %.0f here, of %.0f bonds, and "
+              "from 232 to 1940 in the paper; the burst at the peak ends the cracking, the blocks that stay "
+              "intact slide ([why the sample snaps](#why-the-sample-snaps); with Eq. 12 as printed, which falls "
+              "to 0 at 6.6 %% strain, seed 1 has %d at 9 %% and %d at 15 %%)" %
+              (m(base, cracks("04"))[0], m(base, cracks("15"))[0],
+               m(base, lambda r: r["summary"]["contacts_bonded_initial"])[0], printed["09"], printed["15"]))
     value_row("microcracks at 9 % (Fig. 16)", 1405, base, cracks("09"), "", window)
     value_row("microcracks at 15 % (Fig. 16)", 1940, base, cracks("15"), "", window)
     c4, c9 = m(base, cracks("04"))[0], m(base, cracks("09"))[0]
-    growth = c9 / c4 - 1 if c4 else float("nan")
-    rows.append(("microcracks, growth from 4 to 9 %", "+505 %", f"{growth * 100:+.0f} %",
-                 verdict_value(growth, 5.05), "" if abs(growth / 5.05 - 1) <= 0.1 else
-                 "the count at 4 % is already past the peak's burst"))
+    if c4 >= 1:
+        growth = c9 / c4 - 1
+        rows.append(("microcracks, growth from 4 to 9 %", "+505 %", f"{growth * 100:+.0f} %",
+                     verdict_value(growth, 5.05), "" if abs(growth / 5.05 - 1) <= 0.1 else
+                     "the count at 4 % is already past the peak's burst" if m(base, peak_strain)[0] < 0.04 else
+                     "the peak's burst comes between 4 and 9 %, and then the cracking stops"))
+    else:
+        rows.append(("microcracks, growth from 4 to 9 %", "+505 %", f"from {c4:.1f} to {c9:.0f}", "wrong",
+                     "no crack before the peak at %.1f %%: the burst at the peak makes nearly all of them" %
+                     (100 * m(base, peak_strain)[0])))
     eq18 = final("e_bond_eq18")
     most_work = max(d["table"]["e_boundary"][-1] for d in data.values()
                     if "09" in d["summary"]["microcracks_at_strain_percent"])
@@ -474,16 +527,15 @@ def write_docs(o, data, whole, seconds, inertial):
     rate = rate_check(base, group("halfrate"), inertial)
     with open(os.path.join(img, "rate_check.json"), "w") as f:
         json.dump(rate, f, indent=2)
-    conventions = [(f"default (contact stiffness, K_s held, {b1['summary']['particles_generated']} disks, Eq. 12 "
-                    "held)", b1),
-                   ("`--stiffness particle` (Table 3's k per particle: K = k/2)", data["particle_stiffness_s1"]),
+    p1 = b1["summary"]["parameters"]
+    conventions = [(f"default ({b1['summary']['particles_generated']} disks, {p1['stiffness']} stiffness, compaction "
+                    f"friction {p1['compaction_friction']:g}, floaters {p1['floaters']}, Eq. 12 held)", b1),
+                   ("`--floaters grow`", data["floaters_grow_s1"]),
+                   ("`--rolling nonlinear` (Eq. 9, softening bond moment)", data["rolling_nonlinear_s1"]),
                    ("`--eta 1.5 --eta-holds kn` (K_n held, K_s = K_n/1.5)", data["eta1.5_holds_kn_s1"]),
                    ("`--eta 1.5` (K_s held, the default)", data["eta1.5_s1"]),
-                   ("`--particles auto` (from the grading at d_max = 1 mm)", data["particles_auto_s1"]),
-                   ("`--particles 3000`", data["particles_3000_s1"]),
                    ("`--eq12 printed`", data["eq12_printed_s1"]),
                    ("`--eq12 cancelled`", data["eq12_cancelled_s1"])]
-
     cpu = sum(d["summary"]["shearing_cpu_seconds"] for d in data.values())
     lines = []
     add = lines.append
@@ -515,33 +567,92 @@ def write_docs(o, data, whole, seconds, inertial):
     add("## The sample and the rate")
     add("")
     s = b1["summary"]
-    add(f"Seed 1, default run: {s['particles_generated']} disks generated, {s['floating']} floating after the first "
-        f"confinement, {s['floating_grown']} grown (largest growth {s['floating_growth_max']:.2f} of the radius), "
-        f"{s['floating_removed']} removed; {s['particles']} disks, {s['contacts_bonded_initial']} bonds, porosity "
-        f"{s['porosity']:.3f}, coordination {s['coordination_number']:.2f}; every wall within "
+    add(f"Seed 1, default run: {s['particles_generated']} disks generated, compacted at friction "
+        f"{p1['compaction_friction']:g} to porosity {s['porosity_compacted']:.3f} with {s['floating_compacted']} "
+        f"floating, then at Table 3's friction: {s['floating']} floating, {s['floating_removed']} deleted, "
+        f"{s['floating_grown']} grown ({p1['floaters']}); {s['particles']} disks, {s['contacts_bonded_initial']} "
+        f"bonds, porosity {s['porosity']:.3f}, coordination {s['coordination_number']:.2f}; every wall within "
         f"{s['confinement_stress_error']:.1e} of 0.2 MPa over the last window, unbalanced-force ratio "
         f"{s['confinement_unbalanced_ratio']:.1e}.")
+    add("")
+    add("Behaviour at 15 %, mean ± standard deviation over the seeds (`summary.json`'s `behaviour`):")
+    add("")
+    add("| measure | default | linear model |")
+    add("|---|---|---|")
+    for what, f, form in (("strain at the peak (%)", lambda r: 100 * peak_strain(r), "%.2f"),
+                          ("residual over 12-15 % / peak", behaviour("residual_share_12_15"), "%.2f"),
+                          ("largest fall within 1 % of strain / peak", behaviour("largest_drop_within_1pct"), "%.2f"),
+                          ("cracks in the densest band / if spread like the disks", band_ratio, "%.1f"),
+                          ("angle of that band (degrees from the horizontal)", behaviour("crack_band_angle_deg"),
+                           "%.0f"),
+                          ("volumetric strain of the box (compression +)", behaviour("volumetric_strain_box"), "%.3f"),
+                          ("volumetric strain of the material (cells holding a disk)",
+                           behaviour("volumetric_strain_material"), "%.3f"),
+                          ("disks touching the side walls", behaviour("side_wall_contacts"), "%.0f")):
+        cells = [f"{form % m(g, f)[0]} ± {form % m(g, f)[1]}" for g in (base, linear)]
+        add(f"| {what} | {cells[0]} | {cells[1]} |")
+    add("")
+    add("## Why the sample snaps")
+    add("")
+    add("Each seed's largest drop, from the peak to 1 % of strain after it (the energies are the changes of the "
+        "ledger's tallies over that interval, J):")
+    add("")
+    add("| seed | strain energy at the peak | released in the drop | held by the bonds that break | to friction "
+        "| to rolling | to damping | cracks in the drop (share of those at 15 %) |")
+    add("|---|---|---|---|---|---|---|---|")
+    anatomy = [drop_anatomy(r) for r in base]
+    for k, a in enumerate(anatomy, 1):
+        add(f"| {k} | {a['strain_energy_at_peak']:.0f} | {a['strain_energy_released']:.0f} | "
+            f"{a['bond_energy_released']:.0f} | {a['friction']:.0f} | {a['rolling']:.0f} | {a['damping']:.0f} | "
+            f"{a['cracks']:.0f} ({100 * a['cracks_share']:.0f} %) |")
+    ratio = statistics.fmean(a["strain_energy_released"] / max(a["bond_energy_released"], 1e-9) for a in anatomy)
+    per_bond = statistics.fmean(a["strain_energy_released"] / max(a["cracks"], 1) for a in anatomy)
+    held = statistics.fmean(a["bond_energy_released"] / max(a["cracks"], 1) for a in anatomy)
+    rn = data["rolling_nonlinear_s1"]["summary"]["behaviour"]["largest_drop_within_1pct"]
+    rn_modes = data["rolling_nonlinear_s1"]["summary"]["microcracks_by_mode"]
+    half_drop = m(group("halfrate"), behaviour("largest_drop_within_1pct"))[0]
+    add("")
+    add(f"The elastic energy the sample stores at its peak is released within 1 % of strain, {ratio:.0f} times what "
+        f"the bonds that break in the drop held: {per_bond:.1f} J per broken bond against the {held:.2f} J a bond "
+        "holds when it breaks (about R^2 / 2K). Table 3's bonds are brittle: they break at their strength and "
+        "release what they hold, with no softening branch that would take energy out of the crack's path. Once "
+        "a band of broken bonds crosses the sample, the intact blocks on either side unload elastically and "
+        "their energy goes into friction and damping on the band, which needs no further work from the "
+        "platens: the failure feeds itself (a class II failure, in rock mechanics' words). The rigid "
+        "platens, which move at a fixed speed, cannot hold it back, and it is not the rate: at half the rate "
+        f"the largest fall is {half_drop:.2f} of the peak (mean over the seeds). The damping coefficient and the disk "
+        "count do not change it either (the search's main effects, [search.md](search.md#main-effects)); "
+        f"Eq. 9's softening bond moment (`--rolling nonlinear`) gives a largest fall of {rn:.2f} of the peak "
+        f"on seed 1 (its bonds break {rn_modes['tension']} in tension, {rn_modes['shear']} in shear and "
+        f"{rn_modes['rolling']} in rolling).")
+    add("")
+    add("What a host would need for the paper's gradual softening: bonds whose breaking takes energy "
+        "(a softening branch in tension and shear with a fracture energy of the order of the energy per broken "
+        "bond above, as cohesive-zone bonds have), or a loading that follows the sample down (a platen servo "
+        "on the lateral strain, as laboratories use for brittle rock); a larger confining pressure would also "
+        "carry more residual stress by friction. None of these is in the paper's model or Table 3.")
     add("")
     add(f"Rate: the default inertial number {inertial:g} (largest over seed 1's run: "
         f"{s['inertial_number_max']:.2g}) against half of it, on every seed (the half-rate runs stop at "
         f"{float(RATE_CHECK_END) * 100:g} %; `img/reproduction/rate_check.json`). The targets: the peak within 2 %, "
-        "the microcracks at 4 % within 5 %.")
+        f"the microcracks at {100 * RATE_CHECK_CRACKS:g} % (past the peak's burst) within 5 %.")
     add("")
-    add("| seed | peak (MPa) | at half the rate | change | microcracks at 4 % | at half the rate | change |")
+    add(f"| seed | peak (MPa) | at half the rate | change | microcracks at {100 * RATE_CHECK_CRACKS:g} % | at half the rate "
+        "| change |")
     add("|---|---|---|---|---|---|---|")
     for r in rate["seeds"]:
         add(f"| {r['seed']} | {r['peak_mpa'][0]:.3f} | {r['peak_mpa'][1]:.3f} | {100 * r['peak_change']:+.1f} % | "
-            f"{r['cracks_4'][0]} | {r['cracks_4'][1]} | {100 * r['cracks_4_change']:+.1f} % |")
+            f"{r['cracks'][0]:.0f} | {r['cracks'][1]:.0f} | {100 * r['cracks_change']:+.1f} % |")
     add(f"| mean | {rate['peak_mpa'][0]:.3f} | {rate['peak_mpa'][1]:.3f} | **{100 * rate['peak_change']:+.1f} %** | "
-        f"{rate['cracks_4'][0]:.0f} | {rate['cracks_4'][1]:.0f} | **{100 * rate['cracks_4_change']:+.1f} %** |")
+        f"{rate['cracks'][0]:.0f} | {rate['cracks'][1]:.0f} | **{100 * rate['cracks_change']:+.1f} %** |")
     add("")
     changes = [100 * r["peak_change"] for r in rate["seeds"]]
-    add(f"Seed by seed the peak moves by {min(changes):+.1f} to {max(changes):+.1f} %; the crack count at 4 % of one "
-        f"seed moves by up to {100 * max(abs(r['cracks_4_change']) for r in rate['seeds']):.0f} % either way, as the "
+    add(f"Seed by seed the peak moves by {min(changes):+.1f} to {max(changes):+.1f} %; the crack count of one "
+        f"seed moves by up to {100 * max(abs(r['cracks_change']) for r in rate['seeds']):.0f} % either way, as the "
         "burst that follows the peak starts a little sooner or later, so the check is made on the mean over the "
-        f"seeds (standard error of its change: {100 * rate['cracks_4_change_standard_error']:.1f} %, the resolution "
-        "three seeds give; [biaxial.md](biaxial.md#strain-rate-inertial-number-and-time-step) has a second halving "
-        "and a change of the time step alone). Verdict: "
+        f"seeds (standard error of its change: {100 * rate['cracks_change_standard_error']:.1f} %, the resolution "
+        "three seeds give; [biaxial.md](biaxial.md#strain-rate-inertial-number-and-time-step) says what a second "
+        "halving and a change of the time step alone gave on an earlier preparation). Verdict: "
         f"**{'within both bounds' if rate['converged'] else 'outside the bounds'}** on the mean over the seeds.")
     add("")
     add("## The conventions the paper leaves open (seed 1)")
@@ -563,12 +674,26 @@ def write_docs(o, data, whole, seconds, inertial):
     add("")
     full = [n for n, r in conventions if "09" in r["summary"]["microcracks_at_strain_percent"]]
     nearest = min(full, key=lambda n: distance[n])
-    add(f"Of the runs to 15 %, the nearest to the paper's numbers is the row \"{nearest}\". The defaults: Table 3's "
-        "stiffnesses as contact stiffnesses (the paper's model has K_n and K_s of its own, Eqs. 1-4), eta applied "
-        "by holding K_s (the sample stiffens with eta, as the paper says), and Eq. 12 held at R_nb(0) across its "
-        "two pole windows: as printed, Eq. 12 falls to 0 near 6.6 % strain and breaks most bonds at once, which "
-        "no figure of the paper shows (its Fig. 16 has 1405 cracks at 9 %); held, it is the printed curve "
-        "everywhere else.")
+    add(f"Of the runs to 15 %, the nearest to the paper's numbers is the row \"{nearest}\". The disk count, the "
+        "stiffness convention, the compaction friction, the floater rule and the damping were chosen together by "
+        "the search ([search.md](search.md), [below](#the-open-inputs-chosen-by-search)); eta is applied by holding "
+        "K_s (the sample stiffens with eta, as the paper says), and Eq. 12 is held at R_nb(0) across its two pole "
+        "windows: as printed, Eq. 12 falls to 0 near 6.6 % strain and breaks most bonds at once, which no figure "
+        "of the paper shows (its Fig. 16 has 1405 cracks at 9 %); held, it is the printed curve everywhere else.")
+    add("")
+    add("## The open inputs, chosen by search")
+    add("")
+    with open(os.path.join(o.docs, "img", "reproduction", "search.json")) as f:
+        search = json.load(f)
+    first = search["points"][0]
+    levels = ", ".join(f"{k} {v}" for k, v in first["levels"].items())
+    met = [k for k, v in first["met"].items() if v]
+    missed = [k for k, v in first["met"].items() if not v]
+    add(f"[search.md](search.md) ({len(search['points'])} points of a fractional factorial design over the disk "
+        "count, the stiffness convention, the compaction friction, the floater rule and the damping, "
+        f"{search['seeds']} seeds each, every run to 15 %) ranks its points on the paper's statements at once. "
+        f"Its first point, {levels}, meets {len(met)} of {len(first['met'])} targets ({'; '.join(met)}) and "
+        f"misses {'; '.join(missed) if missed else 'none'}; the defaults are that point.")
     add("")
     add("## Where the paper contradicts itself")
     add("")
