@@ -1,5 +1,10 @@
-# LAMMPS as a host of the laws (docs/lammps.md): the driver lmp_microcontact, Debian's liblammps with our
-# pair_style microcontact and its history fix added to the style maps. Needs examples/lammps/install-deps.sh.
+# LAMMPS as a host of the laws (docs/lammps.md): the plugin microcontactplugin.so, for a LAMMPS with its PLUGIN
+# package (build-lammps.sh builds one from Debian's source package), and the driver lmp_microcontact, a LAMMPS
+# library (Debian's liblammps) with the styles added to the style maps. Needs examples/lammps/install-deps.sh.
+# MICROCONTACT_LAMMPS_ROUTE says which of the two the tests of tests/lammps run.
+set(MICROCONTACT_LAMMPS_ROUTE driver CACHE STRING "the LAMMPS the lammps tests run: driver (lmp_microcontact) or \
+plugin (that LAMMPS's own lmp, microcontactplugin.so loaded)")
+set_property(CACHE MICROCONTACT_LAMMPS_ROUTE PROPERTY STRINGS driver plugin)
 find_package(LAMMPS REQUIRED)
 find_package(MPI REQUIRED COMPONENTS CXX)
 
@@ -37,4 +42,31 @@ if(lammps_plugin_header)
 else()
   message(STATUS "examples/lammps: no lammpsplugin.h in ${lammps_includes} (LAMMPS without its PLUGIN package): "
                  "no plugin, only the driver lmp_microcontact (set LAMMPS_PLUGIN_DIR to a LAMMPS src/ folder)")
+endif()
+
+# What the tests run as lmp: the driver, or lmp-microcontact-plugin, which runs that LAMMPS's own lmp (LAMMPS_BINARY,
+# by default the bin/lmp of its install prefix) on its liblammps with the plugin loaded before the input.
+if(MICROCONTACT_LAMMPS_ROUTE STREQUAL "plugin")
+  if(NOT TARGET microcontactplugin)
+    message(FATAL_ERROR "examples/lammps: MICROCONTACT_LAMMPS_ROUTE=plugin needs a LAMMPS with its PLUGIN package")
+  endif()
+  set(LAMMPS_BINARY "" CACHE FILEPATH "the lmp of the LAMMPS found (empty: <its install prefix>/bin/lmp)")
+  set(lammps_binary ${LAMMPS_BINARY})
+  if(NOT lammps_binary)
+    get_filename_component(lammps_prefix "${LAMMPS_DIR}/../../.." ABSOLUTE)
+    set(lammps_binary ${lammps_prefix}/bin/lmp)
+  endif()
+  if(NOT EXISTS ${lammps_binary})
+    message(FATAL_ERROR "examples/lammps: no lmp at ${lammps_binary} (set LAMMPS_BINARY)")
+  endif()
+  configure_file(lmp-microcontact-plugin.in lmp-microcontact-plugin.configured @ONLY)
+  file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/lmp-microcontact-plugin
+       INPUT ${CMAKE_CURRENT_BINARY_DIR}/lmp-microcontact-plugin.configured
+       FILE_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE WORLD_READ WORLD_EXECUTE)
+  set_property(GLOBAL PROPERTY microcontact_lmp ${CMAKE_CURRENT_BINARY_DIR}/lmp-microcontact-plugin)
+  set_property(GLOBAL PROPERTY microcontact_lmp_target microcontactplugin)
+  message(STATUS "examples/lammps: the lammps tests run ${lammps_binary} with the plugin")
+else()
+  set_property(GLOBAL PROPERTY microcontact_lmp $<TARGET_FILE:lmp_microcontact>)
+  set_property(GLOBAL PROPERTY microcontact_lmp_target lmp_microcontact)
 endif()

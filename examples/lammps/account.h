@@ -9,6 +9,15 @@
 
 namespace microcontact::lammps {
 
+/// What the history fix needs to know of a state it drops: a pair that left the neighbour list.
+struct StateLaw {
+  virtual ~StateLaw() = default;
+  virtual bool bonded(const double* state) const = 0;
+  virtual double stored_energy(const double* state) const = 0;  ///< J
+  /// The state as seen from the other body: for a pair whose atom of lower ID has become the other one.
+  virtual void mirror(double* state) const = 0;
+};
+
 /// Each contact is booked on the process that owns its atom of lower ID.
 struct Account {
   EnergyLedger<double> ledger;

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cstring>
 #include <string>
+#include <unordered_map>
 
 #include "atom.h"
 #include "comm.h"
@@ -15,22 +16,31 @@ namespace LAMMPS_NS {
 
 namespace {
 constexpr double zero_bits = 0.0;
-}
+/// First word of the restart record: a record without it (an older version's) names no law.
+constexpr double restart_magic = 4.2e9 + 2.0;
+}  // namespace
 
 FixMicrocontactHistory::FixMicrocontactHistory(LAMMPS* lmp, int narg, char** arg) : Fix(lmp, narg, arg) {
-  if (narg != 5) error->all(FLERR, "Illegal fix microcontact/history command");
-  words_ = std::stoi(arg[3]);
-  partners_ = std::stoi(arg[4]);
-  if (words_ < 1 || partners_ < 1) error->all(FLERR, "Illegal fix microcontact/history command");
+  const char* usage = "fix microcontact/history: fix ID group microcontact/history WORDS PARTNERS [law NAME]";
+  if (narg != 5 && narg != 7) error->all(FLERR, usage);
+  words_ = utils::inumeric(FLERR, arg[3], false, lmp);
+  partners_ = utils::inumeric(FLERR, arg[4], false, lmp);
+  if (words_ < 1 || partners_ < 1) error->all(FLERR, std::string(usage) + ": WORDS and PARTNERS must be at least 1");
+  if (narg == 7) {
+    if (std::string(arg[5]) != "law") error->all(FLERR, usage);
+    law_ = arg[6];
+    std::replace(law_.begin(), law_.end(), ',', ' ');
+  }
   restart_global = 1;
   restart_peratom = 1;
   create_attribute = 1;
   stores_ids = 1;
-  maxexchange = 1 + partners_ * (1 + words_);
+  maxexchange = 2 + partners_ * (1 + words_);
   grow_arrays(atom->nmax);
   atom->add_callback(Atom::GROW);
   atom->add_callback(Atom::RESTART);
   std::fill(count_.begin(), count_.end(), 0);
+  for (int i = 0; i < atom->nlocal; ++i) self_[std::size_t(i)] = atom->tag[i];
 }
 
 FixMicrocontactHistory::~FixMicrocontactHistory() {
@@ -42,36 +52,150 @@ int FixMicrocontactHistory::setmask() {
   return FixConst::PRE_EXCHANGE | FixConst::MIN_PRE_EXCHANGE | FixConst::POST_RUN;
 }
 
-void FixMicrocontactHistory::bind(NeighList* list) {
+void FixMicrocontactHistory::bind(NeighList* list, const microcontact::lammps::StateLaw& law, bool ledger) {
   const tagint* tag = atom->tag;
+  const int nlocal = atom->nlocal;
+  // The states are keyed by the partners' IDs: after a renumbering they get their partners' new IDs.
+  int mine[2] = {0, 0}, all[2];
+  for (int i = 0; i < nlocal; ++i) {
+    const std::size_t k = std::size_t(i);
+    if (self_[k] != 0 && self_[k] != tag[i]) mine[0] = 1;
+    if (count_[k] > 0) mine[1] = 1;
+  }
+  MPI_Allreduce(mine, all, 2, MPI_INT, MPI_MAX, world);
+  if (all[0] && all[1]) renumber(law);
+  for (int i = 0; i < nlocal; ++i) self_[std::size_t(i)] = tag[i];
+
   const std::size_t w = std::size_t(words_);
   std::size_t pairs = 0;
   for (int ii = 0; ii < list->inum; ++ii) pairs += std::size_t(list->numneigh[list->ilist[ii]]);
   pairs_.assign(pairs * w, 0.0);
+  std::vector<char> found(base(nlocal), 0);  // per carried state: its pair is in the list
+  // The slot of atom i's state for `other`, counted from its first; partners_ when it carries none.
+  const auto slot = [&](int i, tagint other) {
+    const tagint* first = partner_.data() + base(i);
+    const tagint* last = first + count_[std::size_t(i)];
+    const tagint* m = std::find(first, last, other);
+    return m == last ? std::size_t(partners_) : std::size_t(m - first);
+  };
   double* s = pairs_.data();
   for (int ii = 0; ii < list->inum; ++ii) {
     const int i = list->ilist[ii];
-    const std::size_t first = base(i), last = first + std::size_t(count_[std::size_t(i)]);
     for (int jj = 0; jj < list->numneigh[i]; ++jj, s += w) {
-      const tagint other = tag[list->firstneigh[i][jj] & NEIGHMASK];
-      const tagint* carried = partner_.data();
-      const std::size_t m = std::size_t(std::find(carried + first, carried + last, other) - carried);
-      if (m < last) std::copy_n(&state_[m * w], w, s);
+      const int j = list->firstneigh[i][jj] & NEIGHMASK;
+      std::size_t m = slot(i, tag[j]);
+      if (m < std::size_t(partners_)) {
+        std::copy_n(&state_[(base(i) + m) * w], w, s);
+        found[base(i) + m] = 1;
+      }
+      if (j < nlocal && tag[j] < tag[i] && (m = slot(j, tag[i])) < std::size_t(partners_)) found[base(j) + m] = 1;
     }
   }
+  // A bonded pair that left the list (its gap grew past the skin) breaks in tension, booked by its atom of lower ID;
+  // a partner that no longer exists was deleted, and its bonds go with it.
+  std::vector<std::size_t> gone;  // slots of the bonded states whose pair has left the list
+  for (int i = 0; i < nlocal; ++i)
+    for (std::size_t m = base(i), end = m + std::size_t(count_[std::size_t(i)]); m < end; ++m)
+      if (!found[m] && tag[i] < partner_[m] && law.bonded(&state_[m * w])) gone.push_back(m);
+  const std::vector<char> exists = partners_exist(gone);
+  const std::size_t tension = std::size_t(microcontact::Failure::tension);
+  for (std::size_t k = 0; k < gone.size(); ++k) {
+    if (!exists[k]) continue;
+    account.broken[tension] += 1.0;
+    if (ledger) account.ledger.bond[tension] += law.stored_energy(&state_[gone[k] * w]);
+  }
+  bound_tag_.assign(tag, tag + nlocal + atom->nghost);
   list_ = list;
-  nlocal_ = atom->nlocal;
+  nlocal_ = nlocal;
   unsynced_ = true;  // the atoms still carry the pairs that have left the list
+}
+
+// Whether the partners of the given slots are atoms of some process: collective, and only when some process asks.
+std::vector<char> FixMicrocontactHistory::partners_exist(const std::vector<std::size_t>& slots) {
+  int count = int(slots.size()), total = 0;
+  MPI_Allreduce(&count, &total, 1, MPI_INT, MPI_SUM, world);
+  if (total == 0) return {};
+  std::vector<int> counts(std::size_t(comm->nprocs)), offsets(std::size_t(comm->nprocs), 0);
+  MPI_Allgather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, world);
+  for (std::size_t p = 1; p < counts.size(); ++p) offsets[p] = offsets[p - 1] + counts[p - 1];
+  std::vector<tagint> mine(slots.size()), asked(static_cast<std::size_t>(total));
+  for (std::size_t k = 0; k < slots.size(); ++k) mine[k] = partner_[slots[k]];
+  MPI_Allgatherv(mine.data(), count, MPI_LMP_TAGINT, asked.data(), counts.data(), offsets.data(), MPI_LMP_TAGINT,
+                 world);
+  std::unordered_map<tagint, int> owned;
+  for (int i = 0; i < atom->nlocal; ++i) owned.emplace(atom->tag[i], i);
+  std::vector<int> here(asked.size()), anywhere(asked.size());
+  for (std::size_t k = 0; k < asked.size(); ++k) here[k] = owned.count(asked[k]) ? 1 : 0;
+  MPI_Allreduce(here.data(), anywhere.data(), total, MPI_INT, MPI_MAX, world);
+  std::vector<char> exists(slots.size());
+  for (std::size_t k = 0; k < slots.size(); ++k)
+    exists[k] = char(anywhere[std::size_t(offsets[std::size_t(comm->me)]) + k]);
+  return exists;
+}
+
+// delete_atoms compress yes (its default) or reset_atom_ids gave the atoms new IDs: every process learns each atom's
+// old and new ID, and each carried state gets its partner's new ID, mirrored where the pair's atom of lower ID has
+// become the other one; a state whose partner has gone is dropped.
+void FixMicrocontactHistory::renumber(const microcontact::lammps::StateLaw& law) {
+  const tagint* tag = atom->tag;
+  const int nlocal = atom->nlocal;
+  std::vector<tagint> mine;
+  mine.reserve(2 * std::size_t(nlocal));
+  for (int i = 0; i < nlocal; ++i) {
+    if (self_[std::size_t(i)] == 0) continue;  // new since the states were kept: no one's partner
+    mine.push_back(self_[std::size_t(i)]);
+    mine.push_back(tag[i]);
+  }
+  int count = int(mine.size());
+  std::vector<int> counts(std::size_t(comm->nprocs)), offsets(std::size_t(comm->nprocs), 0);
+  MPI_Allgather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, world);
+  for (std::size_t p = 1; p < counts.size(); ++p) offsets[p] = offsets[p - 1] + counts[p - 1];
+  std::vector<tagint> pairs(std::size_t(offsets.back() + counts.back()));
+  MPI_Allgatherv(mine.data(), count, MPI_LMP_TAGINT, pairs.data(), counts.data(), offsets.data(), MPI_LMP_TAGINT,
+                 world);
+  std::unordered_map<tagint, tagint> renamed;
+  renamed.reserve(pairs.size() / 2);
+  for (std::size_t k = 0; k < pairs.size(); k += 2) renamed.emplace(pairs[k], pairs[k + 1]);
+  const std::size_t w = std::size_t(words_);
+  for (int i = 0; i < nlocal; ++i) {
+    const tagint was = self_[std::size_t(i)];
+    int kept = 0;
+    for (std::size_t m = base(i), end = m + std::size_t(count_[std::size_t(i)]); m < end; ++m) {
+      const auto found = renamed.find(partner_[m]);
+      if (found == renamed.end()) continue;  // the partner was deleted
+      const std::size_t to = base(i) + std::size_t(kept++);
+      if ((was < partner_[m]) != (tag[i] < found->second)) law.mirror(&state_[m * w]);
+      partner_[to] = found->second;
+      if (to != m) std::copy_n(&state_[m * w], w, &state_[to * w]);
+    }
+    count_[std::size_t(i)] = kept;
+  }
 }
 
 void FixMicrocontactHistory::sync() {
   if (!unsynced_ || !list_) return;
   const NeighList& list = *list_;
+  const int nlocal = atom->nlocal;
   const tagint* tag = atom->tag;
   const std::size_t w = std::size_t(words_);
+  // Where the atoms of the build are now: where they were, unless a fix before this one at this step has added,
+  // deleted or moved atoms (fix evaporate, deposit, pour).
+  bool same = nlocal == nlocal_;
+  for (int k = 0; same && k < nlocal; ++k) same = tag[k] == bound_tag_[std::size_t(k)];
+  std::unordered_map<tagint, int> now;
+  if (!same)
+    for (int k = 0; k < nlocal; ++k) now.emplace(tag[k], k);
+  const auto where = [&](int k) {
+    if (same) return k;
+    const auto found = now.find(bound_tag_[std::size_t(k)]);
+    return found == now.end() ? -1 : found->second;
+  };
   const auto keep = [&](int owner, tagint other, const double* s) {
+    if (owner < 0) return;  // deleted since the build
     const int k = count_[std::size_t(owner)]++;
-    if (k >= partners_) error->one(FLERR, "fix microcontact/history: an atom has more partners than allowed");
+    if (k >= partners_)
+      error->one(FLERR, "fix microcontact/history: an atom has more than " + std::to_string(partners_) +
+                            " partners with a contact history: give pair_style microcontact a larger partners");
     const std::size_t slot = base(owner) + std::size_t(k);
     partner_[slot] = other;
     std::copy_n(s, w, &state_[slot * w]);
@@ -80,15 +204,15 @@ void FixMicrocontactHistory::sync() {
   const auto zero = [w](const double* s) {
     return std::all_of(s, s + w, [](double v) { return std::memcmp(&v, &zero_bits, sizeof v) == 0; });
   };
-  std::fill_n(count_.begin(), nlocal_, 0);
+  std::fill_n(count_.begin(), nlocal, 0);
   const double* s = pairs_.data();
   for (int ii = 0; ii < list.inum; ++ii) {
     const int i = list.ilist[ii];
     for (int jj = 0; jj < list.numneigh[i]; ++jj, s += w) {
       if (zero(s)) continue;
       const int j = list.firstneigh[i][jj] & NEIGHMASK;
-      keep(i, tag[j], s);
-      if (j < nlocal_) keep(j, tag[i], s);
+      keep(where(i), bound_tag_[std::size_t(j)], s);
+      if (j < nlocal_) keep(where(j), bound_tag_[std::size_t(i)], s);
     }
   }
   unsynced_ = false;
@@ -96,6 +220,7 @@ void FixMicrocontactHistory::sync() {
 
 void FixMicrocontactHistory::grow_arrays(int nmax) {
   count_.resize(std::size_t(nmax), 0);
+  self_.resize(std::size_t(nmax), 0);
   partner_.resize(base(nmax), 0);
   state_.resize(base(nmax) * std::size_t(words_), 0.0);
 }
@@ -103,16 +228,21 @@ void FixMicrocontactHistory::grow_arrays(int nmax) {
 void FixMicrocontactHistory::copy_arrays(int i, int j, int /*delflag*/) {
   const std::size_t w = std::size_t(words_);
   count_[std::size_t(j)] = count_[std::size_t(i)];
+  self_[std::size_t(j)] = self_[std::size_t(i)];
   std::copy_n(&partner_[base(i)], partners_, &partner_[base(j)]);
   std::copy_n(&state_[base(i) * w], std::size_t(partners_) * w, &state_[base(j) * w]);
 }
 
-void FixMicrocontactHistory::set_arrays(int i) { count_[std::size_t(i)] = 0; }
+void FixMicrocontactHistory::set_arrays(int i) {
+  count_[std::size_t(i)] = 0;
+  self_[std::size_t(i)] = 0;
+}
 
 int FixMicrocontactHistory::pack(int i, double* buf) const {
   const std::size_t w = std::size_t(words_);
   int n = 0;
   buf[n++] = count_[std::size_t(i)];
+  buf[n++] = ubuf(self_[std::size_t(i)]).d;
   for (std::size_t m = base(i), end = m + std::size_t(count_[std::size_t(i)]); m < end; ++m) {
     buf[n++] = ubuf(partner_[m]).d;
     std::copy_n(&state_[m * w], w, buf + n);
@@ -124,8 +254,14 @@ int FixMicrocontactHistory::pack(int i, double* buf) const {
 int FixMicrocontactHistory::unpack(int i, const double* buf) {
   const std::size_t w = std::size_t(words_);
   int n = 0;
-  count_[std::size_t(i)] = int(buf[n++]);
-  for (std::size_t m = base(i), end = m + std::size_t(count_[std::size_t(i)]); m < end; ++m) {
+  const int count = int(buf[n++]);
+  if (count > partners_)
+    error->one(FLERR, "fix microcontact/history: an atom carries " + std::to_string(count) +
+                          " contact histories, more than partners " + std::to_string(partners_) +
+                          ": give pair_style microcontact partners " + std::to_string(count) + " or more");
+  count_[std::size_t(i)] = count;
+  self_[std::size_t(i)] = tagint(ubuf(buf[n++]).i);
+  for (std::size_t m = base(i), end = m + std::size_t(count); m < end; ++m) {
     partner_[m] = tagint(ubuf(buf[n++]).i);
     std::copy_n(buf + n, w, &state_[m * w]);
     n += words_;
@@ -150,28 +286,54 @@ void FixMicrocontactHistory::unpack_restart(int nlocal, int nth) {
   unpack(nlocal, record + 1);
 }
 
-// The account of all processes goes into the file; read back, process 0 carries it.
+// The record: the magic word, the state's words, the length of the law's name, the account of all processes, the
+// name. Read back, process 0 carries the account.
 void FixMicrocontactHistory::write_restart(FILE* fp) {
   using microcontact::lammps::Account;
   const auto mine = account.values();
-  double all[Account::size];
-  MPI_Allreduce(mine.data(), all, int(Account::size), MPI_DOUBLE, MPI_SUM, world);
+  std::vector<double> record(4 + Account::size + (law_.size() + sizeof(double) - 1) / sizeof(double), 0.0);
+  record[0] = restart_magic;
+  record[1] = words_;
+  record[2] = double(law_.size());
+  MPI_Allreduce(mine.data(), &record[4], int(Account::size), MPI_DOUBLE, MPI_SUM, world);
+  std::memcpy(&record[4 + Account::size], law_.data(), law_.size());
   if (comm->me == 0) {
-    const int bytes = int(sizeof all);
+    const int bytes = int(record.size() * sizeof(double));
     std::fwrite(&bytes, sizeof bytes, 1, fp);
-    std::fwrite(all, sizeof all, 1, fp);
+    std::fwrite(record.data(), sizeof(double), record.size(), fp);
   }
 }
 
 void FixMicrocontactHistory::restart(char* buf) {
-  account = comm->me == 0 ? microcontact::lammps::Account::from(reinterpret_cast<const double*>(buf))
-                          : microcontact::lammps::Account{};
+  using microcontact::lammps::Account;
+  double head[4];
+  std::memcpy(head, buf, sizeof head);
+  if (head[0] != restart_magic)
+    error->all(FLERR,
+               "fix microcontact/history: the restart file's contact histories name no law (written by an earlier "
+               "version): they cannot be checked against this pair style; write the restart file again");
+  const int words = int(head[1]);
+  const std::string law(buf + (4 + Account::size) * sizeof(double), std::size_t(head[2]));
+  if (words != words_ || (!law_.empty() && law != law_))
+    error->all(FLERR, "pair_style microcontact: the restart file holds the contact histories of the law '" + law +
+                          "' (" + std::to_string(words) + " words a state), not of this pair style's '" + law_ + "' (" +
+                          std::to_string(words_) + "): give pair_style microcontact the composition of " +
+                          "the restart file");
+  law_ = law;
+  double values[Account::size];
+  std::memcpy(values, buf + 4 * sizeof(double), sizeof values);
+  account = comm->me == 0 ? Account::from(values) : Account{};
 }
 
 int FixMicrocontactHistory::size_restart(int i) {
   sync();  // a restart file written during a run: the states of this step's forces
-  return 2 + count_[std::size_t(i)] * (1 + words_);
+  return 3 + count_[std::size_t(i)] * (1 + words_);
 }
-int FixMicrocontactHistory::maxsize_restart() { return 2 + partners_ * (1 + words_); }
+int FixMicrocontactHistory::maxsize_restart() { return 3 + partners_ * (1 + words_); }
+
+double FixMicrocontactHistory::memory_usage() {
+  return double(count_.capacity() * sizeof(int) + (self_.capacity() + partner_.capacity()) * sizeof(tagint) +
+                (state_.capacity() + pairs_.capacity()) * sizeof(double) + bound_tag_.capacity() * sizeof(tagint));
+}
 
 }  // namespace LAMMPS_NS

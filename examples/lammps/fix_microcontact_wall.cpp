@@ -91,6 +91,10 @@ void FixMicrocontactWall::init() {
   if (!atom->radius_flag || !atom->rmass_flag || !atom->omega_flag || !atom->torque_flag)
     error->all(FLERR, "fix microcontact/wall requires atom_style sphere");
   if (domain->dimension != 2) error->all(FLERR, "fix microcontact/wall is for 2D disks (dimension 2)");
+  if (std::string(update->unit_style) != "si")
+    error->all(FLERR, std::string("fix microcontact/wall requires units si (its kn, positions, speeds and stresses "
+                                  "are SI magnitudes), not units ") +
+                          update->unit_style);
   for (int w = 0; w < walls; ++w)
     if (walls_[w].position < domain->boxlo[axis(w)] || walls_[w].position > domain->boxhi[axis(w)])
       error->all(FLERR, std::string("fix microcontact/wall: wall ") + wall_names[w] + " is outside the box");

@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # Installs what examples/lammps needs on Debian 12, when run as root; otherwise says what to install.
-# Debian's LAMMPS (29 Sep 2021) with OpenMPI, its development files, and a deb-src entry for the lammps source
-# package, from which fetch-fmt.sh takes the fmt headers that liblammps-dev's headers include but do not ship.
+# Debian's LAMMPS (29 Sep 2021, update 2) with OpenMPI, its development files, and a deb-src entry for the lammps source
+# package, from which fetch-fmt.sh takes the fmt headers that liblammps-dev's headers include but do not ship and
+# build-lammps.sh builds LAMMPS with its PLUGIN package (dpkg-dev unpacks it; cmake, ninja-build and g++ build it).
 set -euo pipefail
-packages=(lammps liblammps-dev libopenmpi-dev openmpi-bin xz-utils)
+packages=(lammps liblammps-dev libopenmpi-dev openmpi-bin xz-utils dpkg-dev)
 sources=/etc/apt/sources.list.d/microcontact-lammps-src.sources
 missing=()
 for p in "${packages[@]}"; do

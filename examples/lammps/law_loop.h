@@ -48,10 +48,10 @@ struct Tally {
 };
 
 /// The force loop of one composition, chosen at run time by make_loop.
-class Loop {
+class Loop : public StateLaw {
  public:
-  virtual ~Loop() = default;
   virtual int state_words() const noexcept = 0;
+  virtual bool has_bond() const noexcept = 0;  ///< a composition with a bonded part
   virtual std::string name() const = 0;
   virtual void compute(const Frame& frame, Tally* tally) const = 0;
   virtual Census census(const Frame& frame) const = 0;
@@ -62,9 +62,22 @@ class LawLoop final : public Loop {
  public:
   using State = typename Law::State;
   explicit LawLoop(const Parameters<double>& p) : law_(p) {}
-  static constexpr std::size_t words = (sizeof(State) + sizeof(double) - 1) / sizeof(double);
+  /// With dashpots a pair also keeps the dashpot forces of its last step (normal, tangential), after the law's
+  /// state: the energy they dissipate is booked by the trapezoid rule, half the last step's force and half this
+  /// step's over this step's displacement, as velocity Verlet applies each force for half a step on either side.
+  static constexpr bool damped = Law::DampingPart::present;
+  static constexpr std::size_t law_words = (sizeof(State) + sizeof(double) - 1) / sizeof(double);
+  static constexpr std::size_t words = law_words + (damped ? 2 : 0);
   int state_words() const noexcept override { return int(words); }
   std::string name() const override { return Law::name(); }
+  bool has_bond() const noexcept override { return Law::has_bond; }
+  bool bonded(const double* state) const override { return Law::bonded(load(state)); }
+  double stored_energy(const double* state) const override { return law_.stored_energy(load(state)); }
+  void mirror(double* state) const override {
+    State s = load(state);
+    Law::mirror(s);
+    std::memcpy(state, static_cast<const void*>(&s), sizeof s);
+  }
 
   /// Every pair is evaluated with the atom of lower ID as body i, so that its state does not depend on which
   /// process sees it or in which order.
@@ -114,16 +127,23 @@ class LawLoop final : public Loop {
         const int j = neighbours[jj] & NEIGHMASK;
         State s;
         std::memcpy(static_cast<void*>(&s), stored, sizeof s);
-        if (at.apart(i, j) && !Law::bonded(s)) {  // no force, no history
-          std::memcpy(stored, &fresh, sizeof fresh);
-          continue;
-        }
         const int a = at.tag[i] < at.tag[j] ? i : j;
         const int b = a == i ? j : i;
+        if (at.apart(i, j) && !Law::bonded(s)) {  // no force, no history
+          if constexpr (damped && Ledger::enabled) {
+            if (a < nlocal && !setup && (stored[law_words] != 0.0 || stored[law_words + 1] != 0.0))
+              ledger.damping += dashpot_work(stored, disk_disk(at.disk(a), at.disk(b), step.dt).increment, step);
+          }
+          reset(stored);
+          continue;
+        }
         const Disk<double> da = at.disk(a), db = at.disk(b);
         ContactGeometry<double> g = disk_disk(da, db, step.dt);
         if (g.increment.overlap <= 0.0 && !Law::bonded(s)) {
-          std::memcpy(stored, &fresh, sizeof fresh);
+          if constexpr (damped && Ledger::enabled) {
+            if (a < nlocal && !setup) ledger.damping += dashpot_work(stored, g.increment, step);
+          }
+          reset(stored);
           continue;
         }
         if (install_bonds && g.increment.overlap > 0.0) {
@@ -143,6 +163,16 @@ class LawLoop final : public Loop {
           if (r.broke != Failure::none) fr.account->broken[std::size_t(r.broke)] += 1.0;
         } else {
           r = law_.update(s, g.increment, step);
+        }
+        if constexpr (damped) {  // the dashpot forces: the response less the springs'
+          const double fn = r.fn - law_.normal_force(s), fs = r.fs - law_.shear_force(s);
+          if constexpr (Ledger::enabled) {
+            if (a < nlocal && !setup)  // the law booked fn, fs over the step: half of it goes to the last forces
+              ledger.damping += dashpot_work(stored, g.increment, step) -
+                                0.5 * (fn * g.increment.normal_velocity + fs * g.increment.shear_velocity) * step.dt;
+          }
+          stored[law_words] = fn;  // in a setup too: its forces make the first half-kick
+          stored[law_words + 1] = fs;
         }
         if (!setup) save(s, stored);
         const PairLoad<double> load = pair_load(g, r);
@@ -191,6 +221,19 @@ class LawLoop final : public Loop {
     double *f, *torque;
   };
   static constexpr State fresh{};
+  static void reset(double* stored) noexcept {
+    std::memcpy(stored, &fresh, sizeof fresh);
+    if constexpr (damped) stored[law_words] = stored[law_words + 1] = 0.0;
+  }
+  /// Half the work of the last step's dashpot forces (stored) over this step's displacement, J.
+  static double dashpot_work(const double* stored, const Increment<double>& in, const StepContext<double>& step) {
+    return 0.5 * (stored[law_words] * in.normal_velocity + stored[law_words + 1] * in.shear_velocity) * step.dt;
+  }
+  static State load(const double* from) noexcept {
+    State s;
+    std::memcpy(static_cast<void*>(&s), from, sizeof s);
+    return s;
+  }
   /// Word by word: the law has just written the fields one by one, and a wider load of them would wait.
   static void save(const State& s, double* to) noexcept {
     const char* from = reinterpret_cast<const char*>(&s);

@@ -107,6 +107,9 @@ void PairMicrocontact::settings(int narg, char** arg) {
     }
   }
   if (strength_ < 0.0) error->all(FLERR, "pair_style microcontact: strength must be >= 0");
+  if (!(cutoff_ >= 0.0))
+    error->all(FLERR, "pair_style microcontact: cutoff must be >= 0 m (0: twice the largest radius)");
+  if (partners_ < 1) error->all(FLERR, "pair_style microcontact: partners must be at least 1");
   try {
     loop_ = microcontact::lammps::make_loop(normal, tangential, rolling, damping, p);
   } catch (const std::exception& e) {
@@ -118,10 +121,18 @@ void PairMicrocontact::settings(int narg, char** arg) {
 }
 
 FixMicrocontactHistory* PairMicrocontact::history() {
-  if (modify->find_fix(history_id) < 0)
+  if (modify->find_fix(history_id) < 0) {
+    if (history_)  // this pair style made one, and it has gone since
+      error->all(FLERR, std::string("pair_style microcontact: its contact history, fix ") + history_id +
+                            ", was removed (unfix): the contact states and bonds would be lost; give the " +
+                            "pair_style command again to start without them");
+    std::string law = loop_->name();
+    std::replace(law.begin(), law.end(), ' ', ',');
     modify->add_fix(std::string(history_id) + " all microcontact/history " + std::to_string(loop_->state_words()) +
-                    " " + std::to_string(partners_));
-  return static_cast<FixMicrocontactHistory*>(modify->fix[modify->find_fix(history_id)]);
+                    " " + std::to_string(partners_) + " law " + law);
+  }
+  history_ = static_cast<FixMicrocontactHistory*>(modify->fix[modify->find_fix(history_id)]);
+  return history_;
 }
 
 void PairMicrocontact::coeff(int narg, char** arg) {
@@ -139,6 +150,9 @@ void PairMicrocontact::coeff(int narg, char** arg) {
 
 void PairMicrocontact::modify_params(int narg, char** arg) {
   if (narg == 2 && std::string(arg[0]) == "bond" && std::string(arg[1]) == "install") {
+    if (!loop_->has_bond())
+      error->all(FLERR, "pair_modify bond install: the law of pair_style microcontact (" + loop_->name() +
+                            ") has no bonded part");
     install_bonds_ = true;
     return;
   }
@@ -151,6 +165,15 @@ void PairMicrocontact::init_style() {
   if (domain->dimension != 2) error->all(FLERR, "pair_style microcontact is for 2D disks (dimension 2)");
   if (force->newton_pair) error->all(FLERR, "pair_style microcontact requires newton pair off");
   if (!comm->ghost_velocity) error->all(FLERR, "pair_style microcontact requires comm_modify vel yes");
+  if (std::string(update->unit_style) != "si")
+    error->all(FLERR, std::string("pair_style microcontact requires units si (its parameters and defaults are SI "
+                                  "magnitudes: N/m, N, m), not units ") +
+                          update->unit_style);
+  Pair* first = force->pair_match("microcontact", 1, 1);
+  if (first && first != force->pair_match("microcontact", 1, 2))
+    error->all(FLERR, std::string("pair_style hybrid: microcontact may be one sub-style only: two would keep their "
+                                  "contact states in one history (fix ") +
+                          history_id + "), each overwriting the other's; give one microcontact with the summed law");
   if (!strength_variable_.empty()) {
     strength_index_ = input->variable->find(strength_variable_.c_str());
     if (strength_index_ < 0 || !input->variable->equalstyle(strength_index_))
@@ -158,9 +181,16 @@ void PairMicrocontact::init_style() {
   }
   neighbor->request(this, instance_me);
 
-  history_ = history();
-  if (history_->words() != loop_->state_words())
-    error->all(FLERR, "pair_style microcontact: the law changed since its contact history was made");
+  history();
+  if (history_->law().empty()) history_->name_law(loop_->name());
+  if (history_->words() != loop_->state_words() || history_->law() != loop_->name())
+    error->all(FLERR, std::string("pair_style microcontact: fix ") + history_id + " holds the contact states of " +
+                          "the law '" + history_->law() + "', not of '" + loop_->name() +
+                          "': give the composition that made them, or unfix it and give pair_style again");
+  if (history_->partners() < partners_)
+    error->all(FLERR, std::string("pair_style microcontact: fix ") + history_id + " keeps at most " +
+                          std::to_string(history_->partners()) + " partners an atom, fewer than partners " +
+                          std::to_string(partners_));
   ledger_ = false;
   for (int k = 0; k < modify->ncompute; ++k)
     ledger_ = ledger_ || std::string(modify->compute[k]->style) == "microcontact";
@@ -176,6 +206,14 @@ void PairMicrocontact::init_style() {
 }
 
 double PairMicrocontact::init_one(int, int) { return contact_reach_; }
+
+// neighbor multi with collection/interval sorts the atoms by these: a contact reaches r_i + r_j.
+double PairMicrocontact::atom2cut(int i) { return 2.0 * atom->radius[i]; }
+double PairMicrocontact::radii2cut(double r1, double r2) { return r1 + r2; }
+
+double PairMicrocontact::memory_usage() {
+  return Pair::memory_usage() + (allocated ? 2.0 * (atom->ntypes + 1) * (atom->ntypes + 1) * sizeof(double) : 0.0);
+}
 
 double PairMicrocontact::bond_strength() {
   if (strength_variable_.empty()) return strength_;
@@ -205,7 +243,7 @@ microcontact::lammps::Frame PairMicrocontact::frame() {
 
 void PairMicrocontact::compute(int eflag, int vflag) {
   ev_init(eflag, vflag);
-  if (neighbor->ago == 0) history_->bind(list);
+  if (neighbor->ago == 0) history_->bind(list, *loop_, ledger_);
   microcontact::lammps::Frame frame = this->frame();
   frame.step = {update->dt, bond_strength()};
   frame.install_bonds = install_bonds_;

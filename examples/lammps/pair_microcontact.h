@@ -20,6 +20,9 @@ class PairMicrocontact : public Pair {
   void coeff(int narg, char** arg) override;
   void init_style() override;
   double init_one(int i, int j) override;
+  double atom2cut(int i) override;
+  double radii2cut(double r1, double r2) override;
+  double memory_usage() override;
   void modify_params(int narg, char** arg) override;
   void compute(int eflag, int vflag) override;
 

@@ -1,45 +1,94 @@
-# pair_style microcontact in LAMMPS (docs/lammps.md), CTest label "lammps". The packing comes from bench/lammps.
+# pair_style microcontact in LAMMPS (docs/lammps.md), CTest label "lammps". The packing comes from bench/lammps. The
+# tests run `lmp` as examples/lammps says (MICROCONTACT_LAMMPS_ROUTE): the driver lmp_microcontact, or a LAMMPS's own
+# lmp with the plugin loaded. The target lammps_tests builds what they need.
+get_property(lmp GLOBAL PROPERTY microcontact_lmp)
+get_property(lmp_target GLOBAL PROPERTY microcontact_lmp_target)
+add_custom_target(lammps_tests DEPENDS ${lmp_target})
 
 # The biaxial test in LAMMPS against examples/biaxial (examples/lammps/in.biaxial.lmp).
 if(TARGET biaxial)
+  add_dependencies(lammps_tests biaxial)
   add_test(NAME lammps_biaxial_agreement
-           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/biaxial_agreement.sh $<TARGET_FILE:lmp_microcontact>
-                   $<TARGET_FILE:biaxial> ${CMAKE_CURRENT_BINARY_DIR}/biaxial_agreement)
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/biaxial_agreement.sh ${lmp} $<TARGET_FILE:biaxial>
+                   ${CMAKE_CURRENT_BINARY_DIR}/biaxial_agreement)
   set_tests_properties(lammps_biaxial_agreement PROPERTIES LABELS lammps PROCESSORS 2)
   add_test(NAME lammps_biaxial_restart
-           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/biaxial_restart.sh $<TARGET_FILE:lmp_microcontact>
-                   $<TARGET_FILE:biaxial> ${CMAKE_CURRENT_BINARY_DIR}/biaxial_restart)
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/biaxial_restart.sh ${lmp} $<TARGET_FILE:biaxial>
+                   ${CMAKE_CURRENT_BINARY_DIR}/biaxial_restart)
   set_tests_properties(lammps_biaxial_restart PROPERTIES LABELS lammps)
 else()
   message(STATUS "tests/lammps: no examples/biaxial target, the lammps_biaxial tests left out")
 endif()
 
 # A strength the pair style does not know is refused, with the forms it knows.
-add_test(NAME lammps_pair_bad_strength
-         COMMAND lmp_microcontact -in ${CMAKE_CURRENT_SOURCE_DIR}/bad_strength.lmp -log none)
+add_test(NAME lammps_pair_bad_strength COMMAND ${lmp} -in ${CMAKE_CURRENT_SOURCE_DIR}/bad_strength.lmp -log none)
 set_tests_properties(lammps_pair_bad_strength PROPERTIES LABELS lammps PASS_REGULAR_EXPRESSION
                      "strength eq12[|]eq12/cancelled[|]eq12/held v_strain, not eq12/bogus")
+
+# Bad arguments and settings, each refused with its message (in.refused.lmp with refused/CASE.lmp): name, case,
+# units, what the message must say.
+foreach(refusal
+        "units_lj;default;lj;requires units si .*not units lj"
+        "wall_units_lj;wall;lj;fix microcontact/wall requires units si"
+        "cutoff;cutoff;si;cutoff must be >= 0"
+        "partners;partners;si;partners must be at least 1"
+        "history_words;history_words;si;Expected integer parameter instead of 'abc'"
+        "history_usage;history_usage;si;fix ID group microcontact/history WORDS PARTNERS"
+        "unbonded_install;unbonded_install;si;bond install: the law of pair_style microcontact .* has no bonded part")
+  list(GET refusal 0 name)
+  list(GET refusal 1 case)
+  list(GET refusal 2 units)
+  list(GET refusal 3 message)
+  add_test(NAME lammps_refused_${name}
+           COMMAND ${lmp} -in ${CMAKE_CURRENT_SOURCE_DIR}/in.refused.lmp -var case
+                   ${CMAKE_CURRENT_SOURCE_DIR}/refused/${case}.lmp -var units ${units} -log none)
+  set_tests_properties(lammps_refused_${name} PROPERTIES LABELS lammps PASS_REGULAR_EXPRESSION "${message}")
+endforeach()
+# The default law in units si runs: the refusals above are not of everything.
+add_test(NAME lammps_refused_none
+         COMMAND ${lmp} -in ${CMAKE_CURRENT_SOURCE_DIR}/in.refused.lmp -var case
+                 ${CMAKE_CURRENT_SOURCE_DIR}/refused/default.lmp -log none)
+set_tests_properties(lammps_refused_none PROPERTIES LABELS lammps PASS_REGULAR_EXPRESSION "Loop time of")
+
+# Ordinary workflows on a small bonded patch (workflows.sh): each gives the answer without it or is refused.
+foreach(case "compress;2" "restart;1" "hybrid;1" "unfix;1" "evaporate;2" "multi;2")
+  list(GET case 0 name)
+  list(GET case 1 processes)
+  add_test(NAME lammps_workflow_${name}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/workflows.sh ${lmp} ${CMAKE_CURRENT_BINARY_DIR}/workflow_${name} ${name})
+  set_tests_properties(lammps_workflow_${name} PROPERTIES LABELS lammps PROCESSORS ${processes})
+endforeach()
+
+# With dashpots the energy budget closes to second order in the time step.
+add_test(NAME lammps_dashpot_order
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dashpot_order.sh ${lmp} ${CMAKE_CURRENT_BINARY_DIR}/dashpot_order)
+set_tests_properties(lammps_dashpot_order PROPERTIES LABELS lammps)
+
+# A bonded pair pulled out of the neighbour list's range breaks in tension, its energy booked.
+add_test(NAME lammps_stretch COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/stretch.sh ${lmp} ${CMAKE_CURRENT_BINARY_DIR}/stretch)
+set_tests_properties(lammps_stretch PROPERTIES LABELS lammps)
 
 if(NOT TARGET lammps_packing)
   message(WARNING "tests/lammps needs bench/lammps (MICROCONTACT_BUILD_BENCH=ON): its tests are left out")
   return()
 endif()
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_dependencies(lammps_tests lammps_packing)
 
 # The tests on the packing of bench/lammps: each script's name, and the MPI processes it runs on.
 foreach(case "granular_agreement;1" "mpi_equivalence;2" "restart_equivalence;2")
   list(GET case 0 name)
   list(GET case 1 processes)
   add_test(NAME lammps_${name}
-           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/${name}.sh $<TARGET_FILE:lmp_microcontact> $<TARGET_FILE:lammps_packing>
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/${name}.sh ${lmp} $<TARGET_FILE:lammps_packing>
                    ${CMAKE_CURRENT_BINARY_DIR}/${name})
   set_tests_properties(lammps_${name} PROPERTIES LABELS lammps PROCESSORS ${processes})
 endforeach()
 
 add_executable(lammps_bonded_pair bonded_pair.cpp)
 target_link_libraries(lammps_bonded_pair PRIVATE microcontact::microcontact microcontact_strict)
+add_dependencies(lammps_tests lammps_bonded_pair)
 add_test(NAME lammps_bonded_pair
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bonded_pair.sh $<TARGET_FILE:lmp_microcontact>
-                 $<TARGET_FILE:lammps_bonded_pair> ${CMAKE_CURRENT_BINARY_DIR}/bonded_pair)
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bonded_pair.sh ${lmp} $<TARGET_FILE:lammps_bonded_pair>
+                 ${CMAKE_CURRENT_BINARY_DIR}/bonded_pair)
 set_tests_properties(lammps_bonded_pair PROPERTIES LABELS lammps)
-

@@ -1,0 +1,82 @@
+#!/usr/bin/env bash
+# workflows.sh LMP WORK CASE: ordinary LAMMPS workflows on the bonded patch of in.workflow.lmp either give the answer
+# of the same run without them or stop with an error that names the cause (docs/lammps.md, "Workflows"). CASE:
+#   compress   delete_atoms compress yes between runs renumbers the atom IDs the histories are keyed by: it gives
+#              the run with compress no (2 processes)
+#   restart    read_restart: the same law goes on; another composition, or room for fewer partners, is refused
+#   hybrid     two microcontact sub-styles under hybrid/overlay: refused, naming the shared history
+#   unfix      unfix of the history fix between runs: refused at the next run
+#   evaporate  fix evaporate defined before pair_style gives the run with it defined after (2 processes)
+#   multi      neighbor multi with collection/interval gives the run with neighbor bin (2 processes)
+set -euo pipefail
+lmp=$1 work=$2 case=$3
+here=$(cd "$(dirname "$0")" && pwd)
+rm -rf "$work" && mkdir -p "$work" && cd "$work"
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
+w=$here/workflow
+
+# run NAME NP INPUT [-var ...]: the run's log in NAME.log, its screen in NAME.out; its exit status
+run() {
+  local name=$1 np=$2 input=$3
+  shift 3
+  mpirun -np "$np" "$lmp" -in "$here/$input" -var here "$here" "$@" -log "$name.log" >"$name.out" 2>&1
+}
+# runs NAME NP INPUT ...: the run must succeed
+runs() {
+  run "$@" || { echo "$1: failed" >&2; tail -5 "$1.out" >&2; exit 1; }
+  echo "$1: ran"
+}
+# refused NAME MESSAGE NP INPUT ...: the run must fail and say MESSAGE
+refused() {
+  local name=$1 message=$2
+  shift 2
+  if run "$name" "$@"; then
+    echo "$name: ran, but should have been refused ($message)" >&2
+    exit 1
+  fi
+  grep -qF -- "$message" "$name.out" "$name.log" 2>/dev/null || {
+    echo "$name: failed without saying: $message" >&2
+    tail -5 "$name.out" >&2
+    exit 1
+  }
+  echo "$name: refused: $(grep -hF -- "$message" "$name.out" | head -1)"
+}
+
+case $case in
+  compress)
+    runs compress_no 2 in.workflow.lmp -var between "$w/compress_no.lmp"
+    runs compress_yes 2 in.workflow.lmp -var between "$w/compress_yes.lmp"
+    python3 "$here/compare_thermo.py" compress_no.log compress_yes.log 1e-9
+    ;;
+  restart)
+    runs first 1 in.workflow.lmp -var restart patch.restart
+    runs same 1 in.workflow_resume.lmp -var restart patch.restart
+    refused nonlinear "the restart file holds the contact histories of the law" 1 in.workflow_resume.lmp \
+      -var restart patch.restart -var pair "$w/nonlinear.lmp"
+    refused partners "more than partners 2" 1 in.workflow_resume.lmp -var restart patch.restart \
+      -var pair "$w/partners.lmp"
+    ;;
+  hybrid)
+    refused hybrid "microcontact may be one sub-style only" 1 in.workflow.lmp -var pair "$w/hybrid.lmp"
+    ;;
+  unfix)
+    refused unfix "was removed (unfix)" 1 in.workflow.lmp -var between "$w/unfix.lmp"
+    ;;
+  evaporate)
+    runs after 2 in.workflow.lmp -var pair "$w/bonded_evaporate.lmp"
+    runs before 2 in.workflow.lmp -var before "$w/evaporate.lmp"
+    python3 "$here/compare_thermo.py" after.log before.log 1e-9
+    gone=$(python3 -c "import sys; print(144 - int(sys.argv[1]))" "$(awk '$1 ~ /^[0-9]+$/ {a=$2} END {print a}' before.log)")
+    ((gone > 0)) || { echo "no disk evaporated" >&2; exit 1; }
+    echo "$gone disks evaporated"
+    ;;
+  multi)
+    runs bin 2 in.workflow.lmp
+    runs multi 2 in.workflow.lmp -var neigh "$w/multi.lmp"
+    python3 "$here/compare_thermo.py" bin.log multi.log 1e-9
+    ;;
+  *)
+    echo "workflows.sh: unknown case $case" >&2
+    exit 2
+    ;;
+esac
