@@ -89,7 +89,7 @@ int dispatch(const Options& o, const std::vector<PathRow>& path, const std::stri
 /// The input's name in messages: `<stdin>` for "-", else the path with its control bytes escaped.
 std::string source_name(const std::string& path) {
   if (path == "-") return "<stdin>";
-  const std::string q = contact_path::quote(path);
+  const std::string q = contact_path::quote(path, 0);
   return q.substr(1, q.size() - 2);
 }
 

@@ -26,7 +26,7 @@ inline std::string usage() {
          "                    [--width 4e-4] [--rolling " +
          microcontact::RollingParts::names() +
          "] [--unbonded]\n"
-         "                    [PATH.csv | -]\n"
+         "                    [--] [PATH.csv | -]   (after --, PATH may start with -)\n"
          "Drives one bonded contact along the displacement path in PATH.csv (columns un,us,theta[,eps];\n"
          "stdin if '-' or no path) and prints its response as CSV. See docs/contact_path.md.\n";
 }
@@ -45,9 +45,13 @@ inline std::string option_for_parameter(const std::string& parameter) {
 
 inline Options parse_options(int argc, char** argv) {
   Options o;
-  bool have_path = false;
+  bool have_path = false, options_ended = false;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
+    if (!options_ended && arg == "--") {  // what follows is the path, even if it starts with '-'
+      options_ended = true;
+      continue;
+    }
     const auto value = [&]() -> std::string {
       if (i + 1 >= argc) throw input_error(arg + ": missing value");
       return argv[++i];
@@ -56,7 +60,11 @@ inline Options parse_options(int argc, char** argv) {
       const std::string text = value();
       if (!parse_number(text, field)) throw input_error(arg + ": " + quote(text) + " is not a number");
     };
-    if (arg == "--kn") {
+    if (options_ended || !(arg.size() > 1 && arg[0] == '-')) {  // the path ("-": stdin)
+      if (have_path) throw input_error("more than one input path: " + quote(o.path, 0) + " and " + quote(arg, 0));
+      o.path = arg;
+      have_path = true;
+    } else if (arg == "--kn") {
       number(o.parameters.kn);
     } else if (arg == "--ks") {
       number(o.parameters.ks);
@@ -79,13 +87,8 @@ inline Options parse_options(int argc, char** argv) {
       o.unbonded = true;
     } else if (arg == "--help" || arg == "-h") {
       o.help = true;
-    } else if (arg.size() > 1 && arg[0] == '-') {
-      throw input_error("unknown option " + quote(arg) + " (see --help)");
-    } else if (have_path) {
-      throw input_error("more than one input path: " + quote(o.path) + " and " + quote(arg));
     } else {
-      o.path = arg;
-      have_path = true;
+      throw input_error("unknown option " + quote(arg) + " (see --help)");
     }
   }
   return o;

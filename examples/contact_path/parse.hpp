@@ -17,10 +17,12 @@ inline std::string trim(const std::string& text) {
 }
 
 /// `text` in single quotes, fit for a one-line message: control bytes (NUL, CR, LF, tab, ESC...) and
-/// DEL are written as \xNN, so that a message is neither cut at a NUL nor broken by a raw CR.
-inline std::string quote(const std::string& text) {
+/// DEL are written as \xNN, so that a message is neither cut at a NUL nor broken by a raw CR; beyond
+/// `limit` bytes (0: none) the rest is left out and its size said, so a huge field gives a short message.
+inline std::string quote(const std::string& text, std::size_t limit = 80) {
+  const bool cut = limit > 0 && text.size() > limit;
   std::string q = "'";
-  for (const char ch : text) {
+  for (const char ch : cut ? text.substr(0, limit) : text) {
     const auto byte = static_cast<unsigned char>(ch);
     if (byte < 0x20 || byte == 0x7f) {
       char escape[8];
@@ -30,6 +32,7 @@ inline std::string quote(const std::string& text) {
       q += ch;
     }
   }
+  if (cut) return q + "...' (the first " + std::to_string(limit) + " of " + std::to_string(text.size()) + " bytes)";
   return q + "'";
 }
 

@@ -394,6 +394,28 @@ TEST_CASE("contact_path: bad options exit 2 with one message naming the option",
   }
 }
 
+TEST_CASE("contact_path: a huge bad field is echoed cut to 80 bytes, with its size", "[contact_path][bad-input]") {
+  const std::string garbage(20000000, 'x');
+  const std::string header = "un,us,theta" + garbage + "\n0,0,0\n", row = "un,us,theta\n" + garbage + ",0,0\n";
+  for (const std::string* csv : {&header, &row}) {
+    const Result r = run("-", csv);
+    expect_rejected(r, {"xxxxxxxxxx...' (the first 80 of 200000", " bytes)"});
+    CHECK(r.err.size() < 300);
+  }
+}
+
+TEST_CASE("contact_path: after --, a path that starts with '-' is read as the path", "[contact_path]") {
+  const std::string name = "-contact_path_dashed_" + std::to_string(getpid()) + ".csv";
+  std::filesystem::copy_file(paths + "/demo.csv", name);
+  const Result dashed = run("--rnb 10410 -- " + name), plain = run_path("demo.csv", "--rnb 10410");
+  std::filesystem::remove(name);
+  CHECK(dashed.status == 0);
+  CHECK(dashed.err.empty());
+  CHECK(dashed.out == plain.out);
+  expect_rejected(run(name), {"unknown option '-contact_path_dashed_"});
+  expect_rejected(run("-- " + name + " " + name), {"more than one input path"});
+}
+
 TEST_CASE("contact_path: bad CSV exits 2 with one message naming the line and column", "[contact_path][bad-input]") {
   SECTION("empty") {
     expect_rejected_csv("", {"<stdin>: empty input"});
