@@ -13,6 +13,7 @@
 
 #include "dem2d/archive.hpp"
 #include "dem2d/checkpoint.hpp"
+#include "fingerprint.hpp"
 #include "interruption.hpp"
 #include "options.hpp"
 #include "pictures.hpp"
@@ -23,7 +24,7 @@
 namespace biaxial {
 
 inline constexpr std::array<char, 8> checkpoint_magic{'B', 'I', 'A', 'X', 'I', 'A', 'L', 'C'};
-inline constexpr std::uint32_t checkpoint_version = 2;
+inline constexpr std::uint32_t checkpoint_version = 3;
 
 /// Who the checkpoint belongs to: read first, to rebuild the options before the World is made.
 struct RunHeader {
@@ -31,6 +32,7 @@ struct RunHeader {
   std::string out;                ///< absolute --out
   std::vector<std::string> args;  ///< the command line after the program name
   std::uint64_t resumes = 0;      ///< how many times the run was continued so far
+  std::string parameters;         ///< fingerprint() of the run's effective options
 };
 
 /// The sizes of the structs stored whole: a checkpoint of a build where one differs is refused.
@@ -52,7 +54,7 @@ static_assert(std::is_trivially_copyable_v<Preparation> && std::is_trivially_cop
               "a checkpointed struct gained a member that is not trivially copyable: give it a fields()");
 template <class A>
 void fields(A& a, RunHeader& h) {
-  a(h.run_id)(h.out)(h.args)(h.resumes);
+  a(h.run_id)(h.out)(h.args)(h.resumes)(h.parameters);
 }
 template <class A>
 void fields(A& a, Snapshot& s) {
@@ -106,7 +108,9 @@ void load_checkpoint(const std::string& path, RunState& run, Shearing& shearing,
 }
 
 /// The options of the run that `given.resume` continues: its own command line and --out, with
-/// `given`'s --checkpoint-every if set.
+/// `given`'s --checkpoint-every if set. Refused: a folder with no checkpoint, a complete set (a
+/// checkpoint a kill in the commit left), and a command line that gives other parameters than the
+/// run had (the checkpoint's fingerprint).
 inline Options resumed_options(const Options& given) {
   const std::string path = given.resume + "/" + checkpoint_name;
   if (!std::filesystem::exists(path))
@@ -118,13 +122,62 @@ inline Options resumed_options(const Options& given) {
   } catch (const dem2d::checkpoint_error& e) {
     throw usage_error(std::string("option --resume: ") + e.what());
   }
+  if (normal_out(given.resume) == h.out)
+    throw usage_error("option --resume: " + given.resume + " is the run's complete result set (its " + checkpoint_name +
+                      " was left by a stop while the set was moved into place): nothing to resume");
   std::vector<const char*> argv{"biaxial"};
   for (const std::string& a : h.args) argv.push_back(a.c_str());
   Options o = parse_options(int(argv.size()), argv.data());
+  const std::string difference = fingerprint_difference(h.parameters, fingerprint(o));
+  if (!difference.empty())
+    throw usage_error("option --resume: " + path +
+                      " is of a run with other parameters than its command line gives in "
+                      "this build: " +
+                      difference + "; it cannot be continued (run it again from the start)");
   o.out = h.out;
   o.resume = given.resume;
   if (given.checkpoint_every > 0) o.checkpoint_every = given.checkpoint_every;
   return o;
+}
+
+/// What to say of the folders of earlier runs left beside `set.out()` (ResultSet::interrupted_runs):
+/// one with a checkpoint of this OUT can be resumed; one with none (stopped in the preparation, or a
+/// full disk) or an earlier set swapped out by a stopped commit holds nothing usable and is removed,
+/// if it holds only this program's files; anything else is left, named.
+inline std::vector<std::string> tidy_interrupted(const ResultSet& set) {
+  namespace fs = std::filesystem;
+  std::vector<std::string> notes;
+  for (const std::string& d : set.interrupted_runs()) {
+    const std::string checkpoint = d + "/" + checkpoint_name;
+    std::error_code ec;
+    if (fs::exists(checkpoint, ec)) {
+      std::string why;
+      try {
+        if (read_checkpoint_header(checkpoint).out != set.out()) why = "it is of another --out";
+      } catch (const dem2d::checkpoint_error& e) {
+        why = e.what();
+      }
+      notes.push_back(why.empty() ? "an interrupted run's folder is left beside: continue it with biaxial --resume " +
+                                        shell_quoted(d) + ", or remove it"
+                                  : "a folder of an interrupted run is left beside, its checkpoint unusable (" + why +
+                                        "): " + d + " can be removed");
+      continue;
+    }
+    std::string foreign;
+    for (const fs::directory_entry& e : fs::directory_iterator(d, ec))
+      if (!e.is_regular_file() || !(detail::is_output(e.path()) || e.path().filename() == "checkpoint.bin.tmp"))
+        foreign = e.path().filename().string();
+    if (foreign.empty() && !ec) {
+      fs::remove_all(d, ec);
+      if (!ec) {
+        notes.push_back("removed " + d + ", left by an earlier run: it held no checkpoint to resume");
+        continue;
+      }
+    }
+    notes.push_back(d + " is left beside, holding no checkpoint to resume" +
+                    (foreign.empty() ? std::string() : " but '" + foreign + "'") + ": remove it if it is not yours");
+  }
+  return notes;
 }
 
 /// shear()'s after-step hook: a checkpoint every `every` shearing steps (0: none) and one when SIGINT or
@@ -148,9 +201,7 @@ class Checkpoints {
                   static_cast<unsigned long long>(sh.steps));
     throw interrupted(signal, std::string("interrupted by ") + interruption::name(signal) + " " + at +
                                   "; checkpoint written, " + set_.out() +
-                                  " is as it was. Continue with: biaxial "
-                                  "--resume " +
-                                  set_.dir());
+                                  " is as it was. Continue with: biaxial --resume " + shell_quoted(set_.dir()));
   }
 
  private:

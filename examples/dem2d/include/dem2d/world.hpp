@@ -92,6 +92,7 @@ class World {
     walls_.push_back(w);
     moved_velocity_.push_back(Vector2<T>::Zero());
     previous_force_.push_back(Vector2<T>::Zero());
+    wall_exact_.push_back(w.point.template cast<double>());
     dirty_ = true;
     return walls_.size() - 1;
   }
@@ -209,7 +210,7 @@ class World {
  private:
   template <class Self, class Archive>
   static void members(Self& s, Archive& a) {
-    a(s.settings_)(s.context_)(s.particles_)(s.walls_)(s.moved_velocity_)(s.previous_force_);
+    a(s.settings_)(s.context_)(s.particles_)(s.walls_)(s.moved_velocity_)(s.previous_force_)(s.wall_exact_);
     a(s.pairs_)(s.wall_contacts_)(s.x0_)(s.y0_)(s.max_shift_)(s.wall_point0_)(s.skin_)(s.dirty_)(s.rebuilds_);
     a(s.ledger_)(s.gravity_work_)(s.local_work_)(s.dashpot_work_)(s.initial_)(s.kinetic_correction_);
     a(s.tallies_started_)(s.failures_)(s.cracks_)(s.steps_)(s.time_);
@@ -251,6 +252,9 @@ class World {
   std::vector<RigidWall<T>> walls_;
   std::vector<Vector2<T>> moved_velocity_;  ///< per wall: the velocity of the move that brought it here
   std::vector<Vector2<T>> previous_force_;  ///< per wall: the force of the step before (trapezoid for E_w)
+  /// per wall: its position in double, moved by velocity x dt; `point` is it rounded to T. In float a
+  /// platen's move per step can be below half an ulp of its position: stepped in T it would not move.
+  std::vector<Vector2<double>> wall_exact_;
 
   CellList<T> cells_;
   std::vector<Pair> candidates_, wall_candidates_;
@@ -389,7 +393,10 @@ void World<P, W, L>::move_walls(T dt) {
       wall.velocity += -wall.normal * (speed + wall.velocity.dot(wall.normal));
     }
     moved_velocity_[w] = wall.velocity;
-    wall.point += wall.velocity * dt;
+    Vector2<double>& exact = wall_exact_[w];
+    if (exact.template cast<T>() != wall.point) exact = wall.point.template cast<double>();  // set by the host
+    exact += wall.velocity.template cast<double>() * double(dt);
+    wall.point = exact.template cast<T>();
   }
 }
 
@@ -498,7 +505,8 @@ std::string World<P, W, L>::inconsistency() const {
   for (const auto* v :
        {&p.y, &p.vx, &p.vy, &p.spin, &p.radius, &p.density, &p.mass, &p.inertia, &p.fx, &p.fy, &p.torque, &x0_, &y0_})
     if (v->size() != n && !(dirty_ && (v == &x0_ || v == &y0_))) return "a disk array is not of the disks' size";
-  if (moved_velocity_.size() != walls || previous_force_.size() != walls || (!dirty_ && wall_point0_.size() != walls))
+  if (moved_velocity_.size() != walls || previous_force_.size() != walls || wall_exact_.size() != walls ||
+      (!dirty_ && wall_point0_.size() != walls))
     return "a wall array is not of the walls' size";
   for (const RigidWall<T>& w : walls_)
     for (const int k : w.length_between)
