@@ -110,7 +110,8 @@ void add(const std::string& name, const char* scalar) {
   benchmark::RegisterBenchmark((full + "/grouped").c_str(), &BM_law<Law, Ledger>, true)->Arg(100000);
 }
 
-/// The compositions: the five that issue 2 names, and the steps between them for the cost table.
+/// The compositions: minimal (against the hand-written floor), full with and without the ledger, nonlinear and
+/// full_damped, and the steps between them for the cost table (docs/performance.md).
 template <class T>
 void add_all(const char* scalar) {
   add<HandwrittenMinimal<T>, NullLedger>("BM_handwritten/minimal", scalar);

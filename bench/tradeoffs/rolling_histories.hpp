@@ -29,9 +29,9 @@ struct HistoryScales {
   double theta0() const { return 2.0 * (bond_strength + fn) / (params.kn * params.width); }
 };
 
-/// The histories of issue 4: monotonic to large rotation (20 theta_0, past both breaks), cyclic
-/// with a growing amplitude (to 3 theta_0), a random walk, and an elastic control (0.5 theta_0,
-/// where Eq. 9 and Eq. 11 agree); each with F_n constant and with F_n varying by +-80 %.
+/// The histories of the run-time against error study (docs/performance.md): monotonic to large rotation (20 theta_0,
+/// past both breaks), cyclic with a growing amplitude (to 3 theta_0), a random walk, and an elastic control (0.5
+/// theta_0, where Eq. 9 and Eq. 11 agree); each with F_n constant and with F_n varying by +-80 %.
 inline std::vector<History> make_histories(const HistoryScales& k) {
   const double pi = 3.14159265358979323846, t0 = k.theta0(), n = k.steps;
   std::mt19937_64 rng(2018);

@@ -1,4 +1,4 @@
-// Properties of every composition on random paths with fixed seeds (issue 10): on every step no tension
+// Properties of every composition on random paths with fixed seeds (docs/robustness.md): on every step no tension
 // without a bond, the Coulomb and rolling limits of the unbonded parts, the paper's Eq. 11 limit while
 // bonded, no tally of the ledger ever decreasing, and a broken bond never re-forming, even when asked to.
 // The energy identity is tests/laws/test_energy.cpp, float against double tests/laws/test_precision.cpp.

@@ -145,7 +145,7 @@ struct BondedPair {
   }
 };
 
-/// Bonded pairs over the extremes of issue 4, each in every mode: K_n/K_s 0.1..10, B from
+/// Bonded pairs over the extremes of docs/stability.md (Extremes), each in every mode: K_n/K_s 0.1..10, B from
 /// 1e-3 r to 2 r (r the smaller radius), radius ratio 1 and 0.3.
 inline std::vector<BondedPair<double>> stable_step_grid() {
   std::vector<BondedPair<double>> scenes;

@@ -1,4 +1,4 @@
-// Long runs of an undamped bonded pair: energy drift and its growth with the step count (issue 4, section 2).
+// Long runs of an undamped bonded pair: energy drift and its growth with the step count (docs/stability.md, Long runs).
 #include <catch2/catch.hpp>
 #include <vector>
 

@@ -1,4 +1,4 @@
-// Extremes (issue 4, section 2): stiffness 1e3..1e12 N/m, K_n/K_s 0.1..10, B 1e-3 r..2 r, mu = 0,
+// Extremes (docs/stability.md, Extremes): stiffness 1e3..1e12 N/m, K_n/K_s 0.1..10, B 1e-3 r..2 r, mu = 0,
 // R_nb = 0, rotations far beyond theta_0, Eq. 12 at and beside its poles, near-zero overlaps after
 // huge forces. The laws must return finite values and keep their invariants on every step.
 #include <algorithm>

@@ -1,5 +1,5 @@
-// Two-disk head-on impacts against the closed forms of the linear spring-dashpot (issue 4, section 1):
-// e = exp(-pi zeta / sqrt(1 - zeta^2)), t_c = pi / (omega sqrt(1 - zeta^2)), omega = sqrt(K_n / m*).
+// Two-disk head-on impacts against the closed forms of the linear spring-dashpot (docs/performance.md, Two-disk
+// impacts): e = exp(-pi zeta / sqrt(1 - zeta^2)), t_c = pi / (omega sqrt(1 - zeta^2)), omega = sqrt(K_n / m*).
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>

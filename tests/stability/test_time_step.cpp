@@ -1,5 +1,5 @@
 // The library's critical-time-step helper against the largest stable step of velocity Verlet,
-// found by bisection on bonded pairs (issue 4, section 2).
+// found by bisection on bonded pairs (docs/stability.md, Largest stable step).
 #include <catch2/catch.hpp>
 #include <cmath>
 
