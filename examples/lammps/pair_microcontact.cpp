@@ -117,6 +117,7 @@ void PairMicrocontact::settings(int narg, char** arg) {
   }
   // Made here, where the input names the pair style, its fix comes before the fixes defined later: it gives the
   // atoms their states before any of those adds or deletes atoms at the same step.
+  history_ = nullptr;  // given again (after unfix too), the command takes the history fix as it finds it
   if (domain->box_exist) history();
 }
 

@@ -5,7 +5,8 @@
 #              the run with compress no (2 processes)
 #   restart    read_restart: the same law goes on; another composition, or room for fewer partners, is refused
 #   hybrid     two microcontact sub-styles under hybrid/overlay: refused, naming the shared history
-#   unfix      unfix of the history fix between runs: refused at the next run
+#   unfix      unfix of the history fix between runs: refused at the next run; with pair_style given again after
+#              it, the run goes on without the states
 #   evaporate  fix evaporate defined before pair_style gives the run with it defined after (2 processes)
 #   multi      neighbor multi with collection/interval gives the run with neighbor bin (2 processes)
 set -euo pipefail
@@ -61,6 +62,7 @@ case $case in
     ;;
   unfix)
     refused unfix "was removed (unfix)" 1 in.workflow.lmp -var between "$w/unfix.lmp"
+    runs unfix_then_pair_style 1 in.workflow.lmp -var between "$w/unfix_again.lmp"
     ;;
   evaporate)
     runs after 2 in.workflow.lmp -var pair "$w/bonded_evaporate.lmp"
