@@ -16,6 +16,9 @@
 
 namespace biaxial {
 
+// The count below initialises Options from fewer initialisers than it has fields, on purpose.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmissing-field-initializers"
 namespace detail {
 /// Converts to any field's type: counts the members of an aggregate by how many it takes.
 struct any_field {
@@ -88,6 +91,7 @@ inline constexpr std::size_t fingerprinted_fields = 25, fields_left_out = 6;  //
 static_assert(detail::field_count<Options>() == fingerprinted_fields + fields_left_out,
               "Options gained or lost a field: list it in for_each_parameter (examples/biaxial/fingerprint.hpp), "
               "or among those left out, and set the counts");
+#pragma GCC diagnostic pop
 
 /// The run's parameters, one `name = value` line each.
 inline std::string fingerprint(const Options& o) {
