@@ -140,7 +140,9 @@ TEST_CASE("Check mode: Eq. 12 at a NaN or infinite strain aborts, naming it, rat
   const HeldEq12Strength<double> held;
   const std::pair<double, const char*> strains[] = {{std::nan(""), "nan"},
                                                     {std::numeric_limits<double>::infinity(), "inf"}};
-  for (const auto& [strain, text] : strains) {
+  for (const auto& entry : strains) {
+    const double strain = entry.first;  // not a structured binding: a lambda captures it below
+    const char* text = entry.second;
     const Outcome a = in_child([&] { (void)eq12(strain); });
     CHECK(a.aborted);
     CHECK_THAT(a.err, Contains("strain = " + std::string(text) + " handed to Eq12Strength"));
