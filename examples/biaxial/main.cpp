@@ -319,8 +319,7 @@ int run(const Options& o) {
   behaviour.add("crack_band_share", band.share).add("crack_band_angle_deg", band.angle_deg);
   behaviour.add("crack_band_share_if_uniform", band.reference_share);
   behaviour.add("volumetric_strain_box", last.volumetric_strain);
-  behaviour.add("volumetric_strain_material",
-                1 - occupied_area(centres, 4 * prep.mean_radius) / prep.occupied_area);
+  behaviour.add("volumetric_strain_material", 1 - occupied_area(centres, 4 * prep.mean_radius) / prep.occupied_area);
   behaviour.add("side_wall_contacts", (long)(touching[left] + touching[right]));
   behaviour.add("left_wall_contacts", touching[left]).add("right_wall_contacts", touching[right]);
 

@@ -25,8 +25,8 @@ struct usage_error : std::runtime_error {
 enum class Model { nonlinear, linear };
 enum class Scalar { float64, float32 };
 enum class Eq12Form { printed, cancelled, held };
-enum class Stiffness { contact, particle };  ///< what Table 3's 6.2e8 N/m is (docs/biaxial.md, conventions)
-enum class EtaHolds { ks, kn };              ///< which stiffness stays at 6.2e8 N/m when eta changes
+enum class Stiffness { contact, particle };     ///< what Table 3's 6.2e8 N/m is (docs/biaxial.md, conventions)
+enum class EtaHolds { ks, kn };                 ///< which stiffness stays at 6.2e8 N/m when eta changes
 enum class FloaterRule { remove, grow, keep };  ///< disks with fewer than 2 contacts before bonding (--floaters)
 
 struct Options {
@@ -51,8 +51,8 @@ struct Options {
   double inertial_number = 2.5e-4;  ///< I reached if the mean stress fell to half the confinement: sets the rate
   double local_damping = 0.3;       ///< Cundall's local damping coefficient (docs/search.md)
   double confining_mpa = 0.2;
-  double porosity = 0.16;                    ///< porosity the nominal disk sizes are scaled to (2D)
-  double compaction_friction = 0;            ///< friction of the isotropic compaction (before Table 3's)
+  double porosity = 0.16;          ///< porosity the nominal disk sizes are scaled to (2D)
+  double compaction_friction = 0;  ///< friction of the isotropic compaction (before Table 3's)
   FloaterRule floaters = FloaterRule::remove;
   std::uint64_t confinement_steps = 400000;  ///< step budget of each servo stage of the preparation
   bool force = false;                        ///< --force: accept a time-step fraction beyond stable_dt_fraction

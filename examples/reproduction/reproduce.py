@@ -583,8 +583,6 @@ def write_docs(o, data, whole, seconds, inertial):
                           ("residual over 12-15 % / peak", behaviour("residual_share_12_15"), "%.2f"),
                           ("largest fall within 1 % of strain / peak", behaviour("largest_drop_within_1pct"), "%.2f"),
                           ("cracks in the densest band / if spread like the disks", band_ratio, "%.1f"),
-                          ("angle of that band (degrees from the horizontal)", behaviour("crack_band_angle_deg"),
-                           "%.0f"),
                           ("volumetric strain of the box (compression +)", behaviour("volumetric_strain_box"), "%.3f"),
                           ("volumetric strain of the material (cells holding a disk)",
                            behaviour("volumetric_strain_material"), "%.3f"),
