@@ -609,6 +609,7 @@ def write_docs(o, data, whole, seconds, inertial):
     rn = data["rolling_nonlinear_s1"]["summary"]["behaviour"]["largest_drop_within_1pct"]
     rn_modes = data["rolling_nonlinear_s1"]["summary"]["microcracks_by_mode"]
     half_drop = m(group("halfrate"), behaviour("largest_drop_within_1pct"))[0]
+    b1_drop = b1["summary"]["behaviour"]["largest_drop_within_1pct"]
     add("")
     add(f"The elastic energy the sample stores at its peak is released within 1 % of strain, {ratio:.0f} times what "
         f"the bonds that break in the drop held: {per_bond:.1f} J per broken bond against the {held:.2f} J a bond "
@@ -619,10 +620,13 @@ def write_docs(o, data, whole, seconds, inertial):
         "platens: the failure feeds itself (a class II failure, in rock mechanics' words). The rigid "
         "platens, which move at a fixed speed, cannot hold it back, and it is not the rate: at half the rate "
         f"the largest fall is {half_drop:.2f} of the peak (mean over the seeds). The damping coefficient and the disk "
-        "count do not change it either (the search's main effects, [search.md](search.md#main-effects)); "
-        f"Eq. 9's softening bond moment (`--rolling nonlinear`) gives a largest fall of {rn:.2f} of the peak "
-        f"on seed 1 (its bonds break {rn_modes['tension']} in tension, {rn_modes['shear']} in shear and "
-        f"{rn_modes['rolling']} in rolling).")
+        "count move it by less than a tenth of the peak, and every point of the search falls by more than half "
+        "of its peak within 1 % (the search's main effects, [search.md](search.md#main-effects)); "
+        f"Eq. 9's softening bond moment (`--rolling nonlinear`), the one part of the model whose breaking takes "
+        f"energy, lowers the largest fall on seed 1 to {rn:.2f} of the peak, against {b1_drop:.2f} with Eq. 11: the "
+        "direction a fracture energy goes, but only for the moment; its bonds still break mostly at once in shear "
+        f"and tension ({rn_modes['shear']} in shear, {rn_modes['tension']} in tension, {rn_modes['rolling']} in "
+        "rolling).")
     add("")
     add("What a host would need for the paper's gradual softening: bonds whose breaking takes energy "
         "(a softening branch in tension and shear with a fracture energy of the order of the energy per broken "
