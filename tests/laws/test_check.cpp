@@ -94,7 +94,8 @@ TEST_CASE("Check mode: disks left at the default mass 0 give a dashpot effective
   CHECK_FALSE(finite_by_bits(g.increment.effective_mass));
   const Outcome o = in_child([&] { law.update(s, g.increment, StepContext<double>{1e-7, 1e4}); });
   CHECK(o.aborted);
-  CHECK_THAT(o.err, Contains("effective_mass = nan"));
+  // 0/0 is a NaN of either sign (-ffast-math under clang gives -nan).
+  CHECK_THAT(o.err, Contains("effective_mass = nan") || Contains("effective_mass = -nan"));
 }
 
 TEST_CASE("Check mode: a finite increment whose force overflows is caught in the response", "[check]") {
