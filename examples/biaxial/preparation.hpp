@@ -127,11 +127,13 @@ inline std::string not_confined(const Preparation& prep, std::uint64_t max_steps
   return text;
 }
 
-/// Disks with fewer than 2 contacts (disks or walls): PFC's floaters.
+/// A disk with fewer than 2 contacts (disks or walls) floats: PFC's floaters.
+inline bool floating(int contacts) { return contacts < 2; }
+
 template <class World>
 int count_floating(const World& w) {
   int n = 0;
-  for (const int c : w.coordination()) n += c < 2;
+  for (const int c : w.coordination()) n += floating(c);
   return n;
 }
 
@@ -150,7 +152,7 @@ void remove_floaters(World& world, Preparation& prep) {
   const std::vector<int> n = world.coordination();
   std::vector<bool> remove(n.size());
   for (std::size_t i = 0; i < n.size(); ++i)
-    if (n[i] < 2) remove[i] = true, ++prep.removed;
+    if (floating(n[i])) remove[i] = true, ++prep.removed;
   if (prep.removed > 0) world.remove_particles(remove);
 }
 
@@ -190,18 +192,17 @@ void grow_floaters(World& world, Preparation& prep, double overlap) {
   std::vector<bool> remove(r0.size());
   for (int pass = 0;; ++pass) {
     const std::vector<int> n = world.coordination();
-    int floating = 0;
+    int left = 0;
     for (std::size_t i = 0; i < n.size(); ++i) {
-      if (n[i] >= 2 || remove[i]) continue;
-      ++floating;
+      if (!floating(n[i]) || remove[i]) continue;
+      ++left;
       const double r = touching_two(world, i, overlap);
       if (pass == passes || r > limit * r0[i])
         remove[i] = true;
       else if (r > double(radius[i]))
         world.set_radius(i, T(r));
     }
-    if (pass == 0) prep.floating = floating;
-    if (floating == 0 || pass == passes) break;
+    if (left == 0 || pass == passes) break;
     world.run(2000);
   }
   for (std::size_t i = 0; i < r0.size(); ++i) {
@@ -350,19 +351,17 @@ Preparation prepare(World& world, const Options& o, const std::vector<double>& d
 
   // Stage 4: bonds on all contacts.
   prep.bonded = world.install_bonds(T(0));
-  const BoxState box = measure_box(world);
   const auto& p = world.particles();
-  double area = 0, radius = 0;
+  double radius = 0;
   std::vector<double> kept(p.size());
   for (std::size_t i = 0; i < p.size(); ++i) {
     kept[i] = 2 * double(p.radius[i]);
-    area += 3.14159265358979323846 * double(p.radius[i]) * double(p.radius[i]);
     radius += double(p.radius[i]);
   }
-  prep.porosity = 1 - area / (box.width * box.height);
+  prep.porosity = detail::porosity(world);
   prep.final_coefficients = grading_coefficients(kept);
   double contacts = 0;
-  for (const int n : world.coordination()) contacts += n, prep.floating_left += n < 2;
+  for (const int n : world.coordination()) contacts += n, prep.floating_left += detail::floating(n);
   prep.coordination = contacts / double(p.size());
   prep.mean_radius = radius / double(p.size());
   prep.occupied_area = occupied_area(disk_centres(world), 4 * prep.mean_radius);

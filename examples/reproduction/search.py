@@ -14,7 +14,7 @@ import sys
 import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from reproduce import load, run_one  # noqa: E402 (the study's runner and loader: the same cache)
+from reproduce import band_ratio, load, run_one  # noqa: E402 (the study's runner, loader and measures)
 
 # Factor -> (option, low level, high level). The design's generators: floaters = disks x stiffness,
 # damping = disks x compaction (resolution III: main effects aliased with two-factor interactions only).
@@ -69,7 +69,7 @@ def measures(run):
         "cracks_15": cracks.get("15", float("nan")),
         "residual_share": b["residual_share_12_15"],
         "largest_drop": b["largest_drop_within_1pct"],
-        "band_ratio": b["crack_band_share"] / max(b["crack_band_share_if_uniform"], 1e-12),
+        "band_ratio": band_ratio(run),
         "bonds": s["contacts_bonded_initial"],
         "removed_share": s["floating_removed"] / s["particles_generated"],
         "porosity": s["porosity"],
