@@ -5,8 +5,6 @@
 
 #include <cstddef>
 #include <cstdint>
-#include <cstdio>
-#include <cstdlib>
 #include <string>
 #include <type_traits>
 #include <utility>
@@ -37,14 +35,7 @@ constexpr std::size_t field_count() {
     return sizeof...(A);
 }
 
-inline std::string field_text(double v) {  // the shortest form that reads back as v
-  char b[32];
-  for (int digits = 1; digits <= 17; ++digits) {
-    std::snprintf(b, sizeof b, "%.*g", digits, v);
-    if (std::strtod(b, nullptr) == v) break;
-  }
-  return b;
-}
+inline std::string field_text(double v) { return shortest(v); }  // the shortest form that reads back as v
 inline std::string field_text(const std::string& v) { return v; }
 inline std::string field_text(bool v) { return v ? "true" : "false"; }
 inline std::string field_text(int v) { return std::to_string(v); }
