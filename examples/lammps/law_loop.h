@@ -127,16 +127,19 @@ class LawLoop final : public Loop {
         const int j = neighbours[jj] & NEIGHMASK;
         State s;
         std::memcpy(static_cast<void*>(&s), stored, sizeof s);
-        const int a = at.tag[i] < at.tag[j] ? i : j;
-        const int b = a == i ? j : i;
         if (at.apart(i, j) && !Law::bonded(s)) {  // no force, no history
           if constexpr (damped && Ledger::enabled) {
-            if (a < nlocal && !setup && (stored[law_words] != 0.0 || stored[law_words + 1] != 0.0))
-              ledger.damping += dashpot_work(stored, disk_disk(at.disk(a), at.disk(b), step.dt).increment, step);
+            if (!setup && (stored[law_words] != 0.0 || stored[law_words + 1] != 0.0)) {
+              const int a = at.tag[i] < at.tag[j] ? i : j, b = a == i ? j : i;
+              if (a < nlocal)
+                ledger.damping += dashpot_work(stored, disk_disk(at.disk(a), at.disk(b), step.dt).increment, step);
+            }
           }
           reset(stored);
           continue;
         }
+        const int a = at.tag[i] < at.tag[j] ? i : j;
+        const int b = a == i ? j : i;
         const Disk<double> da = at.disk(a), db = at.disk(b);
         ContactGeometry<double> g = disk_disk(da, db, step.dt);
         if (g.increment.overlap <= 0.0 && !Law::bonded(s)) {
