@@ -22,8 +22,8 @@ namespace {
 template <class T>
 Parameters<T> table3() {
   Parameters<T> p;  // Table 3 defaults, with dashpots for the compositions that have them
-  p.damping_normal = T(0.05);
-  p.damping_shear = T(0.05);
+  p.zeta_n = T(0.05);
+  p.zeta_s = T(0.05);
   return p;
 }
 

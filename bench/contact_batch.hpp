@@ -34,7 +34,7 @@ struct BatchSpec {
   double bonded = 0.70;            ///< fraction of contacts bonded
   double sliding = 0.12;           ///< fraction of contacts sliding (the rest of the unbonded ones stick)
   double near_break = 1e-3;        ///< fraction of the bonded ones one step from shear failure
-  double bond_strength = 1e4;      ///< R_nb, N
+  double rnb = 1e4;                ///< R_nb, N
   double dt = 2e-7;                ///< time step, s (dashpots only)
   double shear_step = 1e-9;        ///< typical |du_s| per step, m
   double normal_step = 1e-9;       ///< largest |du_n| per step, m
@@ -88,7 +88,7 @@ ContactBatch<T> make_batch(const Parameters<double>& p, const BatchSpec& spec = 
 
   ContactBatch<T> b;
   b.context.dt = T(spec.dt);
-  b.context.bond_strength = T(spec.bond_strength);
+  b.context.rnb = T(spec.rnb);
   b.regime.resize(spec.size);
   b.preload.resize(spec.size);
   for (auto& step : b.steps) {
@@ -107,9 +107,9 @@ ContactBatch<T> make_batch(const Parameters<double>& p, const BatchSpec& spec = 
     double fn, fs, m;  // the working forces after the preload (the law clamps the sliding ones)
     if (regime == Regime::bonded) {
       fn = uniform(-3e3, 5e3);  // tension down to 30 % of R_nb
-      fs = uniform(-0.3, 0.3) * p.shear_strength;
-      if (uniform(0, 1) < spec.near_break) fs = (du_s > 0 ? 1 : -1) * (p.shear_strength - 0.5 * p.ks * std::abs(du_s));
-      m = uniform(-0.5, 0.5) * sixth_width * (spec.bond_strength + fn);  // half of M_0 of Eq. 9
+      fs = uniform(-0.3, 0.3) * p.rtb;
+      if (uniform(0, 1) < spec.near_break) fs = (du_s > 0 ? 1 : -1) * (p.rtb - 0.5 * p.ks * std::abs(du_s));
+      m = uniform(-0.5, 0.5) * sixth_width * (spec.rnb + fn);  // half of M_0 of Eq. 9
     } else {
       fn = uniform(200, 5e3);
       const double share = regime == Regime::sliding ? 2.0 : 0.8;  // beyond the limits: the law clamps

@@ -22,11 +22,11 @@ struct History {
 /// Scales of the histories: Table 3 parameters, R_nb = 10 kN, F_n about 5 kN in compression.
 struct HistoryScales {
   microcontact::Parameters<double> params{};
-  double bond_strength = 1e4;  ///< R_nb, N
-  double fn = 5e3;             ///< mean normal force, N
+  double rnb = 1e4;  ///< R_nb, N
+  double fn = 5e3;   ///< mean normal force, N
   int steps = 2000;
   /// theta_0 of Eq. 9 at the mean normal force, rad.
-  double theta0() const { return 2.0 * (bond_strength + fn) / (params.kn * params.width); }
+  double theta0() const { return 2.0 * (rnb + fn) / (params.kn * params.width); }
 };
 
 /// The histories of the run-time against error study (docs/performance.md): monotonic to large rotation (20 theta_0,
@@ -68,11 +68,11 @@ struct Trace {
 };
 
 template <class Law>
-Trace trace(const Law& law, const History& h, double bond_strength) {
+Trace trace(const Law& law, const History& h, double rnb) {
   typename Law::State s{};
   law.install_bond(s);
   microcontact::EnergyLedger<double> ledger;
-  const microcontact::StepContext<double> step{0.0, bond_strength};
+  const microcontact::StepContext<double> step{0.0, rnb};
   Trace t;
   for (std::size_t i = 0; i < h.overlap.size(); ++i) {
     microcontact::Increment<double> in;
@@ -104,9 +104,9 @@ struct LawErrors {
 };
 
 inline LawErrors simplified_against_nonlinear(const HistoryScales& k, const History& h) {
-  const Trace simplified = trace(microcontact::BondedContactd(k.params), h, k.bond_strength);
-  const Trace nonlinear = trace(microcontact::BondedNonlinearContactd(k.params), h, k.bond_strength);
-  const double bond_energy = k.bond_strength * k.bond_strength / (2.0 * k.params.kn);
+  const Trace simplified = trace(microcontact::BondedContactd(k.params), h, k.rnb);
+  const Trace nonlinear = trace(microcontact::BondedNonlinearContactd(k.params), h, k.rnb);
+  const double bond_energy = k.rnb * k.rnb / (2.0 * k.params.kn);
   LawErrors e;
   e.moment = relative_l2(simplified.moment, nonlinear.moment);
   double sum = 0.0;

@@ -32,7 +32,7 @@ void batch(benchmark::State& state, const tradeoffs::History* h) {
   std::vector<int> offset(contacts);
   for (int c = 0; c < contacts; ++c) offset[c] = int((c * 7919L) % n);
   std::vector<typename Law::State> states(contacts);
-  const microcontact::StepContext<double> step{0.0, scales.bond_strength};
+  const microcontact::StepContext<double> step{0.0, scales.rnb};
   for (auto _ : state) {
     for (auto& s : states) {
       s = {};
@@ -87,10 +87,9 @@ int main(int argc, char** argv) {
   const auto& cyclic =
       *std::find_if(histories.begin(), histories.end(), [](const auto& h) { return h.name == "cyclic_fn_constant"; });
   biaxial::LinePlot plot{"Cyclic rotation, F_n = 5 kN: Eq. 11 against Eq. 9", "theta / theta_0", "M (N m)", {}};
-  const tradeoffs::Trace simplified =
-      tradeoffs::trace(microcontact::BondedContactd(scales.params), cyclic, scales.bond_strength);
+  const tradeoffs::Trace simplified = tradeoffs::trace(microcontact::BondedContactd(scales.params), cyclic, scales.rnb);
   const tradeoffs::Trace nonlinear =
-      tradeoffs::trace(microcontact::BondedNonlinearContactd(scales.params), cyclic, scales.bond_strength);
+      tradeoffs::trace(microcontact::BondedNonlinearContactd(scales.params), cyclic, scales.rnb);
   biaxial::Series s{"Eq. 11 (simplified)", "#d62728", {}}, n{"Eq. 9 (nonlinear)", "#1f77b4", {}, "6,3"};
   double theta = 0.0;
   for (std::size_t i = 0; i < cyclic.d_rotation.size(); ++i) {

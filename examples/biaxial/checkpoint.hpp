@@ -63,7 +63,7 @@ void fields(A& a, Snapshot& s) {
 template <class A>
 void fields(A& a, Shearing& s) {
   a(s.rows)(s.cracks_by_mode)(s.snapshots)(s.strain_rate)(s.platen_speed)(s.inertial_number_max)(s.steps);
-  a(s.seconds)(s.cpu_seconds)(s.bond_strength_min)(s.bond_strength_max)(s.energy);
+  a(s.seconds)(s.cpu_seconds)(s.rnb_min)(s.rnb_max)(s.energy);
   a(s.started)(s.h0)(s.a0)(s.next_row);
 }
 template <class A>

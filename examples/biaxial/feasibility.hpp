@@ -28,13 +28,13 @@ template <class Law>
 void check_feasible(const Options& o, const Law& law, const std::vector<double>& diameters, double density) {
   using T = typename Law::Scalar;
   char text[512];
-  const double kn = double(law.normal_stiffness()), sigma = o.confining_mpa * 1e6;
+  const double kn = double(law.normal_stiffness()), sigma = o.confining * 1e6;
   const double overlap = sigma / kn;  // sigma_c d (1 m) / K_n, over d
   if (!(overlap <= largest_confining_overlap)) {
     std::snprintf(text, sizeof text,
                   "options --confining and --eta (%g MPa at K_n = %g N/m): the confinement needs overlaps of %.3g "
                   "diameters (sigma_c / K_n), beyond %g: lower --confining or raise --eta",
-                  o.confining_mpa, kn, overlap, largest_confining_overlap);
+                  o.confining, kn, overlap, largest_confining_overlap);
     throw usage_error(text);
   }
   double d_min = diameters.front(), d_mean = 0;
@@ -48,7 +48,7 @@ void check_feasible(const Options& o, const Law& law, const std::vector<double>&
     std::snprintf(text, sizeof text,
                   "options --inertial-number, --strain-end and --confining (%g, %g, %g MPa): the shearing would take "
                   "%.3g steps of %.3g s at a strain rate of %.3g /s, beyond %g: raise --inertial-number",
-                  o.inertial_number, o.strain_end, o.confining_mpa, steps, dt, rate, most_shearing_steps);
+                  o.inertial_number, o.strain_end, o.confining, steps, dt, rate, most_shearing_steps);
     throw usage_error(text);
   }
   const double row = std::min(0.001, o.strain_end / 10);  // shear()'s row spacing

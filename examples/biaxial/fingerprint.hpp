@@ -14,7 +14,7 @@
 
 namespace biaxial {
 
-// The count below initialises Options from fewer initialisers than it has fields, on purpose.
+// field_count initialises Options from fewer initialisers than it has fields, on purpose.
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wmissing-field-initializers"
 namespace detail {
@@ -34,60 +34,29 @@ constexpr std::size_t field_count() {
   else
     return sizeof...(A);
 }
-
-inline std::string field_text(double v) { return shortest(v); }  // the shortest form that reads back as v
-inline std::string field_text(const std::string& v) { return v; }
-inline std::string field_text(bool v) { return v ? "true" : "false"; }
-inline std::string field_text(int v) { return std::to_string(v); }
-inline std::string field_text(std::uint64_t v) { return std::to_string(v); }
-template <class E, class = std::enable_if_t<std::is_enum_v<E>>>
-std::string field_text(E v) {
-  return to_string(v);
-}
 }  // namespace detail
+#pragma GCC diagnostic pop
 
-/// Every field of Options that sets what the run computes, named as in the struct. Not here: the
-/// ones a resumed run may change or takes from elsewhere (out, resume, checkpoint_every, command_line,
-/// help, export_lammps, which a resumed run does not write). A field added to Options must be added here
-/// (or to the list of those left out) and the count below raised: the build stops until it is.
+/// The fields of Options that no option sets: the command line itself. Every other field has its
+/// declaration in declare_options (tests/biaxial/test_options.cpp counts them).
+inline constexpr std::size_t fields_without_option = 1;
+inline constexpr std::size_t option_fields = detail::field_count<Options>() - fields_without_option;
+
+/// Calls f(key, text) for every option that sets what the run computes (Option::sets_the_run): not
+/// --out, --resume, --checkpoint-every, --export-lammps or --help, which a resumed run may change or
+/// does not use.
 template <class F>
 void for_each_parameter(const Options& o, F f) {
-  f("model", detail::field_text(o.model));
-  f("eta", detail::field_text(o.eta));
-  f("mu", detail::field_text(o.mu));
-  f("rolling", detail::field_text(o.rolling));
-  f("particles", detail::field_text(o.particles));
-  f("seed", detail::field_text(o.seed));
-  f("strain_end", detail::field_text(o.strain_end));
-  f("quick", detail::field_text(o.quick));
-  f("scalar", detail::field_text(o.scalar));
-  f("ledger", detail::field_text(o.ledger));
-  f("dt_fraction", detail::field_text(o.dt_fraction));
-  f("prepare_dt_fraction", detail::field_text(o.prepare_dt_fraction));
-  f("eq12", detail::field_text(o.eq12));
-  f("stiffness", detail::field_text(o.stiffness));
-  f("eta_holds", detail::field_text(o.eta_holds));
-  f("width", detail::field_text(o.width));
-  f("beta", detail::field_text(o.beta));
-  f("inertial_number", detail::field_text(o.inertial_number));
-  f("local_damping", detail::field_text(o.local_damping));
-  f("confining_mpa", detail::field_text(o.confining_mpa));
-  f("porosity", detail::field_text(o.porosity));
-  f("compaction_friction", detail::field_text(o.compaction_friction));
-  f("floaters", detail::field_text(o.floaters));
-  f("confinement_steps", detail::field_text(o.confinement_steps));
-  f("force", detail::field_text(o.force));
+  detail::each_field(o, [&](const Option& option, const auto& field) {
+    if (option.sets_the_run) f(option.key(), detail::text(field));
+  });
 }
-inline constexpr std::size_t fingerprinted_fields = 25, fields_left_out = 6;  // out ... export_lammps
-static_assert(detail::field_count<Options>() == fingerprinted_fields + fields_left_out,
-              "Options gained or lost a field: list it in for_each_parameter (examples/biaxial/fingerprint.hpp), "
-              "or among those left out, and set the counts");
-#pragma GCC diagnostic pop
 
 /// The run's parameters, one `name = value` line each.
 inline std::string fingerprint(const Options& o) {
   std::string text;
-  for_each_parameter(o, [&](const char* name, const std::string& value) { text += name + (" = " + value) + "\n"; });
+  for_each_parameter(o,
+                     [&](const std::string& name, const std::string& value) { text += name + " = " + value + "\n"; });
   return text;
 }
 

@@ -39,26 +39,25 @@ struct LammpsSample {
 
 /// What in.biaxial.lmp needs besides the disks: the laws, the step and the walls' motion of this run.
 struct LammpsRun {
-  std::string rolling;                                     ///< the rolling part's name (microcontact::RollingParts)
-  double kn = 0, ks = 0, mu = 0, rtb = 0, bond_width = 0;  ///< the pair law's K_n, K_s, mu, R_tb (N/m, 1, N), B (m)
-  double wall_kn = 0;                                      ///< N/m, the frictionless wall spring
-  double dt = 0;                                           ///< s
-  double platen_speed = 0;                                 ///< m/s, each platen, inward
-  double strain_rate = 0;                                  ///< 1/s
-  double confining = 0;                                    ///< Pa, the side walls' target
-  double servo_max_speed = 0;                              ///< m/s
-  double servo_relaxation = 0;                             ///< the servo gain's alpha
-  double local_damping = 0;                                ///< Cundall's alpha
+  std::string rolling;                                ///< the rolling part's name (microcontact::RollingParts)
+  double kn = 0, ks = 0, mu = 0, rtb = 0, width = 0;  ///< the pair law's K_n, K_s, mu, R_tb (N/m, 1, N), B (m)
+  double wall_kn = 0;                                 ///< N/m, the frictionless wall spring
+  double dt = 0;                                      ///< s
+  double platen_speed = 0;                            ///< m/s, each platen, inward
+  double strain_rate = 0;                             ///< 1/s
+  double confining = 0;                               ///< Pa, the side walls' target
+  double servo_max_speed = 0;                         ///< m/s
+  double servo_relaxation = 0;                        ///< the servo gain's alpha
+  double damping = 0;                                 ///< Cundall's alpha
   double strain_end = 0;
-  std::string strength;  ///< pair_style microcontact's strength argument: "eq12/held v_strain", ..., or R_nb in N
+  std::string rnb;  ///< pair_style microcontact's rnb argument: "eq12/held v_strain", ..., or R_nb in N
 };
 
-/// pair_style microcontact's strength argument for the run's R_nb: Eq. 12 in the form of --eq12, of the axial
+/// pair_style microcontact's rnb argument for the run's R_nb: Eq. 12 in the form of --eq12, of the axial
 /// strain (in.biaxial.lmp's v_strain), or the linear model's constant `linear` (N).
-inline std::string lammps_strength(const Options& o, double linear) {
+inline std::string lammps_rnb(const Options& o, double linear) {
   if (o.model == Model::linear) return detail::shortest(linear);
-  const std::string form = o.eq12 == Eq12Form::printed ? "eq12" : std::string("eq12/") + to_string(o.eq12);
-  return form + " v_strain";
+  return std::string("eq12/") + microcontact::to_string(o.eq12) + " v_strain";
 }
 
 /// Writes DIR/sample.data (atom_style sphere: the box with room for the side walls to move out, the disks and
@@ -102,11 +101,11 @@ inline void write_lammps_sample(const std::string& dir, const LammpsSample& s, c
   std::fprintf(f, "variable rolling string %s\n", r.rolling.c_str());
   var("density", s.disks.empty() ? 0 : s.disks.front().density);
   var("kn", r.kn), var("ks", r.ks), var("mu", r.mu), var("rtb", r.rtb);
-  var("bond_width", r.bond_width), var("wall_kn", r.wall_kn);
-  std::fprintf(f, "variable strength string \"%s\"\n", r.strength.c_str());
+  var("width", r.width), var("wall_kn", r.wall_kn);
+  std::fprintf(f, "variable rnb string \"%s\"\n", r.rnb.c_str());
   var("dt", r.dt), var("platen_speed", r.platen_speed), var("strain_rate", r.strain_rate);
   var("confining", r.confining), var("servo_max_speed", r.servo_max_speed);
-  var("servo_relaxation", r.servo_relaxation), var("local_damping", r.local_damping);
+  var("servo_relaxation", r.servo_relaxation), var("local_damping", r.damping);
   var("strain_end", r.strain_end);
   var("left", s.left), var("right", s.right), var("bottom", s.bottom), var("top", s.top);
   var("width0", width), var("height0", height);

@@ -18,6 +18,7 @@
 #include <exception>
 #include <filesystem>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "behaviour.hpp"
@@ -49,10 +50,9 @@ struct BondedWith {
   using law = mc::ContactLaw<T, mc::BondedNormal, mc::BondedTangential, Rolling>;
 };
 
-constexpr double table3_stiffness = 6.2e8;     ///< K_s (and K_n at eta = 1), N/m
-constexpr double table3_shear_strength = 1e4;  ///< R_tb, N
-constexpr double linear_bond_strength = 1e4;   ///< R_nb of the linear model, N
-constexpr double residual_failure = 1.0;       ///< self-check: |energy residual| / E_w beyond this fails the run
+constexpr double table3_stiffness = 6.2e8;  ///< K_s (and K_n at eta = 1), N/m
+constexpr double linear_rnb = 1e4;          ///< R_nb of the linear model, N
+constexpr double residual_failure = 1.0;    ///< self-check: |energy residual| / E_w beyond this fails the run
 
 double peak_rss_mb() {
   rusage u{};
@@ -117,17 +117,17 @@ void write_plots(const Shearing& sh, double initial_energy, const std::string& d
   cracks.write(dir + "/microcracks_vs_strain.svg");
 }
 
-/// The law of the run; a parameter the library refuses is named by the option that set it.
+/// The law of the run; a parameter the library refuses is named by the option that set it (the option of
+/// a law's parameter has the parameter's name, but K_n comes from --eta and B may come from --beta).
 template <class Law>
 Law make_law(const mc::Parameters<typename Law::Scalar>& p, const Options& o) {
   try {
     return Law(p);
   } catch (const mc::invalid_parameter& e) {
     const std::string& name = e.name();
-    const std::string option = name == "kn"      ? "--eta (K_n = eta x 6.2e8 N/m)"
-                               : name == "mu"    ? "--mu"
-                               : name == "width" ? (o.width > 0 ? "--width" : "--beta (B = beta x the mean radius)")
-                                                 : name;
+    const std::string option = name == "kn"                      ? "--eta (K_n = eta x 6.2e8 N/m)"
+                               : name == "width" && o.width == 0 ? "--beta (B = beta x the mean radius)"
+                                                                 : "--" + name;
     throw usage_error("option " + option + ": " + e.what());
   }
 }
@@ -138,7 +138,7 @@ std::string self_check(const Shearing& sh, const dem2d::Energy& e, bool ledger) 
   char text[256];
   for (const Row& r : sh.rows)
     for (const double v : {r.deviatoric_stress_mpa, r.volumetric_strain, r.e_boundary, r.e_strain, r.e_friction,
-                           r.e_rolling, r.e_kinetic, r.e_bond, r.e_damping, r.e_residual, r.bond_strength_n})
+                           r.e_rolling, r.e_kinetic, r.e_bond, r.e_damping, r.e_residual, r.rnb})
       if (!std::isfinite(v)) {
         std::snprintf(text, sizeof text, "a value of the row at axial strain %g is not finite (%g)", r.axial_strain, v);
         return text;
@@ -154,13 +154,80 @@ std::string self_check(const Shearing& sh, const dem2d::Energy& e, bool ledger) 
   return "";
 }
 
-template <class Law, class Ledger>
-int run(const Options& o) {
-  using T = typename Law::Scalar;
-  const auto start = std::chrono::steady_clock::now();
-  Progress progress;
+/// The final energies, J (dem2d::Energy; e_initial: stored and kinetic when shearing started).
+Json energies_json(const dem2d::Energy& e, double initial_energy) {
+  Json energies;
+  energies.add("e_initial", initial_energy).add("e_boundary", e.boundary).add("e_strain", e.strain);
+  energies.add("e_strain_rolling", e.strain_rolling).add("e_friction", e.slip).add("e_rolling", e.rolling);
+  energies.add("e_kinetic", e.kinetic).add("e_bond", e.bond_total()).add("e_bond_tension", e.bond[1]);
+  energies.add("e_bond_shear", e.bond[2]).add("e_bond_rolling", e.bond[3]).add("e_damping_local", e.local);
+  energies.add("e_damping_viscous", e.viscous).add("e_exchange", e.exchange).add("e_residual", e.residual());
+  energies.add("e_bond_paper_eq18", e.paper_bond());
+  return energies;
+}
 
-  const std::vector<double> diameters = sample_diameters(o);
+/// The grading as assumed and as drawn (grading.hpp).
+Json grading_json(const Preparation& prep) {
+  Json grading;
+  grading.add("assumed_curve", "P(d) = (d^q - d_min^q) / (d_max^q - d_min^q), by mass");
+  grading.add("q", prep.grading.q).add("d_min_m", prep.grading.d_min).add("d_max_m", prep.grading.d_max);
+  grading.add("d10_m", prep.d10).add("d30_m", prep.d30).add("d60_m", prep.d60);
+  grading.add("c_u", prep.coefficients.uniformity).add("c_c", prep.coefficients.curvature);
+  grading.add("c_u_kept", prep.final_coefficients.uniformity).add("c_c_kept", prep.final_coefficients.curvature);
+  grading.add("radius_expansion", prep.expansion);
+  return grading;
+}
+
+/// Every option that sets the run, under its declaration's key (options.hpp), with its type.
+Json parameters_json(const Options& o) {
+  Json parameters;
+  detail::each_field(o, [&](const Option& option, const auto& field) {
+    using F = std::decay_t<decltype(field)>;
+    if (!option.sets_the_run) return;
+    if constexpr (std::is_enum_v<F>)
+      parameters.add(option.key(), to_string(field));
+    else if constexpr (std::is_same_v<F, std::uint64_t>)
+      parameters.add(option.key(), (unsigned long long)field);
+    else
+      parameters.add(option.key(), field);
+  });
+  return parameters;
+}
+
+/// How the sample failed: the curve after the peak, the cracks' densest band (4 mean diameters wide), the
+/// material's dilation beside the box's, and the disks the side walls still touch (behaviour.hpp).
+template <class World>
+Json behaviour_json(const World& world, const Shearing& sh, const Preparation& prep, std::size_t peak) {
+  using T = typename World::Scalar;
+  const CurveShape shape = curve_shape(sh.rows);
+  std::vector<Point2> cracks;
+  for (const auto& c : world.microcracks()) {
+    const auto [x, y] = detail::crack_place(world, c);
+    cracks.push_back({x, y});
+  }
+  const std::vector<Point2> centres = disk_centres(world);
+  const Band band = densest_band(cracks, centres, 4 * 2 * prep.mean_radius);
+  std::array<long, 4> touching{};
+  for (const auto& c : world.wall_contacts())
+    if (world.wall_law().normal_force(c.state) > T(0)) ++touching[c.j];
+  Json behaviour;
+  behaviour.add("axial_strain_at_peak", sh.rows[peak].axial_strain);
+  behaviour.add("residual_share_12_15", shape.residual_share);
+  behaviour.add("largest_drop_within_1pct", shape.largest_drop).add("largest_drop_from_strain", shape.drop_at_strain);
+  behaviour.add("crack_band_share", band.share).add("crack_band_angle_deg", band.angle_deg);
+  behaviour.add("crack_band_share_if_uniform", band.reference_share);
+  behaviour.add("volumetric_strain_box", sh.rows.back().volumetric_strain);
+  behaviour.add("volumetric_strain_material", 1 - occupied_area(centres, 4 * prep.mean_radius) / prep.occupied_area);
+  behaviour.add("side_wall_contacts", (long)(touching[left] + touching[right]));
+  behaviour.add("left_wall_contacts", touching[left]).add("right_wall_contacts", touching[right]);
+
+  return behaviour;
+}
+
+/// The laws' parameters of the run: K_n and K_s by the stiffness convention (conventions.hpp), mu, Table 3's
+/// R_tb, and B given or beta x the mean radius of the nominal sizes.
+template <class T>
+mc::Parameters<T> law_parameters(const Options& o, const std::vector<double>& diameters) {
   double mean_d = 0;
   for (double d : diameters) mean_d += d;
   mean_d /= double(diameters.size());
@@ -169,12 +236,22 @@ int run(const Options& o) {
   p.ks = T(k.ks);
   p.kn = T(k.kn);
   p.mu = T(o.mu);
-  p.shear_strength = T(table3_shear_strength);
-  p.width = T(o.width > 0 ? o.width : o.beta * 0.5 * mean_d);  // B = beta x mean radius (nominal sizes)
+  p.width = T(o.width > 0 ? o.width : o.beta * 0.5 * mean_d);
+  return p;
+}
+
+template <class Law, class Ledger>
+int run(const Options& o) {
+  using T = typename Law::Scalar;
+  const auto start = std::chrono::steady_clock::now();
+  Progress progress;
+
+  const std::vector<double> diameters = sample_diameters(o);
+  const mc::Parameters<T> p = law_parameters<T>(o, diameters);
   mc::Parameters<T> wall_parameters;
   wall_parameters.kn = p.kn;
   dem2d::Settings<T> settings;
-  settings.local_damping = T(o.local_damping);
+  settings.local_damping = T(o.damping);
   using WallLaw = dem2d::FrictionlessWall<T>;
   const Law law = make_law<Law>(p, o);  // before the wall's law, which reads the same K_n
   dem2d::World<Law, WallLaw, Ledger> world(law, WallLaw(wall_parameters), settings);
@@ -217,13 +294,10 @@ int run(const Options& o) {
   const bool exporting = !o.export_lammps.empty() && !resuming;
   const LammpsSample sample = exporting ? LammpsSample::of(world) : LammpsSample{};
 
-  const auto eq12 = o.eq12 == Eq12Form::cancelled ? mc::Eq12Strength<T>::cancelled() : mc::Eq12Strength<T>();
-  const mc::HeldEq12Strength<T> held;
-  const mc::ConstantStrength<T> constant{T(linear_bond_strength)};
+  const mc::Eq12InForm<T> eq12(o.eq12);
+  const mc::ConstantStrength<T> constant{T(linear_rnb)};
   const bool nonlinear = o.model == Model::nonlinear;
-  const auto strength = [&](T strain) {
-    return !nonlinear ? constant(strain) : o.eq12 == Eq12Form::held ? held(strain) : eq12(strain);
-  };
+  const auto strength = [&](T strain) { return nonlinear ? eq12(strain) : constant(strain); };
   interruption::defer();  // a signal from here on: a checkpoint, then exit
   const Checkpoints<decltype(world)> checkpoints(set, state, world, resumed, o.checkpoint_every);
   const Shearing sh =
@@ -239,11 +313,11 @@ int run(const Options& o) {
   write_plots(sh, initial_energy, set.dir());
   if (exporting) {
     const auto& servo = world.walls()[left].servo;
-    write_lammps_sample(o.export_lammps, sample,
-                        {o.rolling, double(p.kn), double(p.ks), double(p.mu), double(p.shear_strength), double(p.width),
-                         double(wall_parameters.kn), shearing_dt, sh.platen_speed, sh.strain_rate,
-                         double(servo.target_stress), double(servo.max_speed), double(servo.relaxation),
-                         o.local_damping, o.strain_end, lammps_strength(o, linear_bond_strength)});
+    write_lammps_sample(
+        o.export_lammps, sample,
+        {o.rolling, double(p.kn), double(p.ks), double(p.mu), double(p.rtb), double(p.width),
+         double(wall_parameters.kn), shearing_dt, sh.platen_speed, sh.strain_rate, double(servo.target_stress),
+         double(servo.max_speed), double(servo.relaxation), o.damping, o.strain_end, lammps_rnb(o, linear_rnb)});
   }
 
   std::size_t peak = 0;
@@ -266,62 +340,12 @@ int run(const Options& o) {
         break;
       }
   }
-  Json energies;
-  energies.add("e_initial", initial_energy).add("e_boundary", e.boundary).add("e_strain", e.strain);
-  energies.add("e_strain_rolling", e.strain_rolling).add("e_friction", e.slip).add("e_rolling", e.rolling);
-  energies.add("e_kinetic", e.kinetic).add("e_bond", e.bond_total()).add("e_bond_tension", e.bond[1]);
-  energies.add("e_bond_shear", e.bond[2]).add("e_bond_rolling", e.bond[3]).add("e_damping_local", e.local);
-  energies.add("e_damping_viscous", e.viscous).add("e_exchange", e.exchange).add("e_residual", e.residual());
-  energies.add("e_bond_paper_eq18", e.paper_bond());
-  Json grading;
-  grading.add("assumed_curve", "P(d) = (d^q - d_min^q) / (d_max^q - d_min^q), by mass");
-  grading.add("q", prep.grading.q).add("d_min_m", prep.grading.d_min).add("d_max_m", prep.grading.d_max);
-  grading.add("d10_m", prep.d10).add("d30_m", prep.d30).add("d60_m", prep.d60);
-  grading.add("c_u", prep.coefficients.uniformity).add("c_c", prep.coefficients.curvature);
-  grading.add("c_u_kept", prep.final_coefficients.uniformity).add("c_c_kept", prep.final_coefficients.curvature);
-  grading.add("radius_expansion", prep.expansion);
-  Json parameters;
-  parameters.add("model", to_string(o.model)).add("rolling", o.rolling);
-  parameters.add("kn_n_per_m", double(p.kn)).add("ks_n_per_m", double(p.ks)).add("eta", o.eta).add("mu", o.mu);
-  parameters.add("r_tb_n", double(p.shear_strength));
-  parameters.add("r_nb",
-                 !nonlinear                      ? "10000 N"
-                 : o.eq12 == Eq12Form::cancelled ? "Eq. 12 cancelled at the axial strain, clamped to [0, 2 R_nb(0)]"
-                 : o.eq12 == Eq12Form::held      ? "Eq. 12 at the axial strain, held at 10410 N across its pole windows"
-                                                 : "Eq. 12 at the axial strain, clamped to [0, 20820] N");
-  parameters.add("stiffness", to_string(o.stiffness)).add("eta_holds", to_string(o.eta_holds));
-  parameters.add("eq12", to_string(o.eq12)).add("prepare_dt_fraction", o.preparation_dt_fraction());
-  parameters.add("width_b_m", double(p.width)).add("beta", o.width > 0 ? double(p.width) / (0.5 * mean_d) : o.beta);
-  parameters.add("density_kg_per_m3", Sand::density).add("thickness_m", 1.0);
-  parameters.add("confining_mpa", o.confining_mpa).add("local_damping", o.local_damping);
-  parameters.add("compaction_friction", o.compaction_friction).add("floaters", to_string(o.floaters));
-  parameters.add("porosity_target", o.porosity).add("seed", (unsigned long long)o.seed);
-  parameters.add("scalar", to_string(o.scalar)).add("ledger", o.ledger).add("dt_fraction", o.dt_fraction);
-  parameters.add("quick", o.quick).add("strain_end", o.strain_end).add("inertial_number_target", o.inertial_number);
-
-  // Behaviour: the curve after the peak, the cracks' densest band (4 mean diameters wide), the
-  // material's dilation beside the box's, and the disks the side walls still touch (behaviour.hpp).
-  const CurveShape shape = curve_shape(sh.rows);
-  std::vector<Point2> cracks;
-  for (const auto& c : world.microcracks()) {
-    const auto [x, y] = detail::crack_place(world, c);
-    cracks.push_back({x, y});
-  }
-  const std::vector<Point2> centres = disk_centres(world);
-  const Band band = densest_band(cracks, centres, 4 * 2 * prep.mean_radius);
-  std::array<long, 4> touching{};
-  for (const auto& c : world.wall_contacts())
-    if (world.wall_law().normal_force(c.state) > T(0)) ++touching[c.j];
-  Json behaviour;
-  behaviour.add("axial_strain_at_peak", sh.rows[peak].axial_strain);
-  behaviour.add("residual_share_12_15", shape.residual_share);
-  behaviour.add("largest_drop_within_1pct", shape.largest_drop).add("largest_drop_from_strain", shape.drop_at_strain);
-  behaviour.add("crack_band_share", band.share).add("crack_band_angle_deg", band.angle_deg);
-  behaviour.add("crack_band_share_if_uniform", band.reference_share);
-  behaviour.add("volumetric_strain_box", last.volumetric_strain);
-  behaviour.add("volumetric_strain_material", 1 - occupied_area(centres, 4 * prep.mean_radius) / prep.occupied_area);
-  behaviour.add("side_wall_contacts", (long)(touching[left] + touching[right]));
-  behaviour.add("left_wall_contacts", touching[left]).add("right_wall_contacts", touching[right]);
+  // The law as the run built it, by the library's names.
+  Json law_json;
+  law_json.add("law", Law::name()).add("kn", double(p.kn)).add("ks", double(p.ks)).add("mu", double(p.mu));
+  law_json.add("rtb", double(p.rtb)).add("width", double(p.width));
+  law_json.add("rnb", nonlinear ? std::string("Eq. 12 (") + mc::to_string(o.eq12) + ") at the axial strain"
+                                : detail::shortest(linear_rnb) + " N");
 
   Json summary;
   summary.add("run_id", set.run_id()).add("resumes", (unsigned long long)state.header.resumes);
@@ -334,6 +358,7 @@ int run(const Options& o) {
       .add("contacts_bonded_initial", long(prep.bonded));
   summary.add("porosity", prep.porosity).add("mean_radius_m", prep.mean_radius);
   summary.add("sample_width_m", Sand::width).add("sample_height_m", Sand::height);
+  summary.add("density_kg_per_m3", Sand::density).add("thickness_m", 1.0);
   summary.add("peak_deviatoric_stress_mpa", sh.rows[peak].deviatoric_stress_mpa);
   summary.add("axial_strain_at_peak", sh.rows[peak].axial_strain);
   summary.add("deviatoric_stress_final_mpa", last.deviatoric_stress_mpa);
@@ -342,8 +367,8 @@ int run(const Options& o) {
   summary.add("microcracks_at_strain_percent", at_strain);
   summary.add("inertial_number_max", sh.inertial_number_max);
   summary.add("energy_residual_relative", e.boundary > 0 ? std::abs(e.residual()) / e.boundary : 0.0);
-  summary.add("energies_final_j", energies);
-  summary.add("bond_strength_min_n", sh.bond_strength_min).add("bond_strength_max_n", sh.bond_strength_max);
+  summary.add("energies_final_j", energies_json(e, initial_energy));
+  summary.add("rnb_min", sh.rnb_min).add("rnb_max", sh.rnb_max);
   summary.add("steps", (unsigned long long)sh.steps).add("steps_preparation", (unsigned long long)prep.steps);
   summary.add("dt_s", shearing_dt)
       .add("dt_preparation_s", prep.dt)
@@ -359,7 +384,8 @@ int run(const Options& o) {
   summary.add("ns_per_particle_step", sh.seconds * 1e9 / particle_steps);
   summary.add("ns_per_particle_step_cpu", sh.cpu_seconds * 1e9 / particle_steps);
   summary.add("peak_rss_mb", peak_rss_mb());
-  summary.add("behaviour", behaviour).add("grading", grading).add("parameters", parameters);
+  summary.add("behaviour", behaviour_json(world, sh, prep, peak)).add("grading", grading_json(prep));
+  summary.add("parameters", parameters_json(o)).add("law", law_json);
   set.commit(summary.str());
   progress.note("done in " + std::to_string(int(wall_seconds)) + " s: peak " +
                 std::to_string(sh.rows[peak].deviatoric_stress_mpa) + " MPa at " +

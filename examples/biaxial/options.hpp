@@ -1,18 +1,22 @@
-/// @brief Command-line options of the biaxial example, validated at the boundary (docs/biaxial.md).
+/// @brief Command-line options of the biaxial example, each declared once (docs/biaxial.md): the parser, the
+/// help text, the checkpoint's fingerprint and summary.json's "parameters" all come from declare_options.
 #pragma once
 
 #include <algorithm>
+#include <array>
 #include <cerrno>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
-#include <initializer_list>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
+#include "microcontact/bond_strength.hpp"
+#include "microcontact/parameters.hpp"
 #include "microcontact/part_list.hpp"
 
 namespace biaxial {
@@ -22,18 +26,60 @@ struct usage_error : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+using microcontact::Eq12Form;
 enum class Model { nonlinear, linear };
 enum class Scalar { float64, float32 };
-enum class Eq12Form { printed, cancelled, held };
 enum class Stiffness { contact, particle };     ///< what Table 3's 6.2e8 N/m is (docs/biaxial.md, conventions)
 enum class EtaHolds { ks, kn };                 ///< which stiffness stays at 6.2e8 N/m when eta changes
 enum class FloaterRule { remove, grow, keep };  ///< disks with fewer than 2 contacts before bonding (--floaters)
 
+/// The names of an enumeration's values on the command line, in summary.json and in the checkpoint.
+template <class E>
+struct Choices;
+template <>
+struct Choices<Model> {
+  static constexpr std::array<std::pair<const char*, Model>, 2> list{
+      {{"nonlinear", Model::nonlinear}, {"linear", Model::linear}}};
+};
+template <>
+struct Choices<Scalar> {
+  static constexpr std::array<std::pair<const char*, Scalar>, 2> list{
+      {{"double", Scalar::float64}, {"float", Scalar::float32}}};
+};
+template <>
+struct Choices<Stiffness> {
+  static constexpr std::array<std::pair<const char*, Stiffness>, 2> list{
+      {{"contact", Stiffness::contact}, {"particle", Stiffness::particle}}};
+};
+template <>
+struct Choices<EtaHolds> {
+  static constexpr std::array<std::pair<const char*, EtaHolds>, 2> list{{{"ks", EtaHolds::ks}, {"kn", EtaHolds::kn}}};
+};
+template <>
+struct Choices<FloaterRule> {
+  static constexpr std::array<std::pair<const char*, FloaterRule>, 3> list{
+      {{"delete", FloaterRule::remove}, {"grow", FloaterRule::grow}, {"keep", FloaterRule::keep}}};
+};
+template <>
+struct Choices<Eq12Form> {  // the library names the forms (microcontact::eq12_forms)
+  static constexpr std::array<std::pair<const char*, Eq12Form>, 3> list{
+      {{microcontact::eq12_forms[0].second, microcontact::eq12_forms[0].first},
+       {microcontact::eq12_forms[1].second, microcontact::eq12_forms[1].first},
+       {microcontact::eq12_forms[2].second, microcontact::eq12_forms[2].first}}};
+};
+
+template <class E, class = decltype(Choices<E>::list)>
+const char* to_string(E value) {
+  for (const auto& [name, v] : Choices<E>::list)
+    if (v == value) return name;
+  return "?";
+}
+
 struct Options {
-  Model model = Model::nonlinear;      ///< nonlinear: R_nb from Eq. 12 at the axial strain; linear: 10 kN
-  double eta = 1.0;                    ///< K_n / K_s, with K_s held at 620 MN/m
-  double mu = 0.3;                     ///< friction coefficient (Table 3)
-  std::string rolling = "simplified";  ///< a name of microcontact::RollingParts
+  Model model = Model::nonlinear;
+  double eta = 1.0;
+  double mu = microcontact::declaration(microcontact::Parameter::mu).default_value;
+  std::string rolling = "simplified";
   int particles = 6000;  ///< 0: from the grading at Fujian sand's size and the porosity (--particles auto)
   std::uint64_t seed = 1;
   double strain_end = 0.15;
@@ -41,27 +87,26 @@ struct Options {
   bool quick = false;
   Scalar scalar = Scalar::float64;
   bool ledger = true;
-  double dt_fraction = 0.2;        ///< time step / smallest critical step of one contact
-  double prepare_dt_fraction = 0;  ///< the same for generation and confinement; 0 = dt_fraction
-  Eq12Form eq12 = Eq12Form::held;  ///< Eq. 12 held at R_nb(0) across its poles, as printed (clamped), or cancelled
+  double dt_fraction = 0.2;
+  double prepare_dt_fraction = 0;  ///< 0 = dt_fraction
+  Eq12Form eq12 = Eq12Form::held;
   Stiffness stiffness = Stiffness::particle;  ///< chosen by the search over the open inputs (docs/search.md)
   EtaHolds eta_holds = EtaHolds::ks;
-  double width = 0;                 ///< contact width B, m; 0 = beta x mean radius
-  double beta = 1.0;                ///< B = beta r_mean
-  double inertial_number = 2.5e-4;  ///< I reached if the mean stress fell to half the confinement: sets the rate
-  double local_damping = 0.3;       ///< Cundall's local damping coefficient (docs/search.md)
-  double confining_mpa = 0.2;
-  double porosity = 0.16;          ///< porosity the nominal disk sizes are scaled to (2D)
-  double compaction_friction = 0;  ///< friction of the isotropic compaction (before Table 3's)
+  double width = 0;  ///< contact width B, m; 0 = beta x mean radius
+  double beta = 1.0;
+  double inertial_number = 2.5e-4;
+  double damping = 0.3;    ///< Cundall's local damping coefficient (docs/search.md)
+  double confining = 0.2;  ///< MPa
+  double porosity = 0.16;
+  double compaction_friction = 0;
   FloaterRule floaters = FloaterRule::remove;
-  std::uint64_t confinement_steps = 400000;  ///< step budget of each servo stage of the preparation
-  bool force = false;                        ///< --force: accept a time-step fraction beyond stable_dt_fraction
-  std::uint64_t checkpoint_every = 0;        ///< shearing steps between checkpoints; 0: none (checkpoint.hpp)
-  std::string resume;                        ///< an interrupted run's folder to continue (result_set.hpp)
-  std::vector<std::string> command_line;     ///< the arguments after the program name, kept in checkpoints
+  std::uint64_t confinement_steps = 400000;
+  bool force = false;
+  std::uint64_t checkpoint_every = 0;
+  std::string resume;
+  std::string export_lammps;
   bool help = false;
-
-  std::string export_lammps;  ///< --export-lammps DIR: the prepared sample for LAMMPS (lammps_export.hpp); "" = none
+  std::vector<std::string> command_line;  ///< the arguments after the program name, kept in checkpoints
 
   double preparation_dt_fraction() const { return prepare_dt_fraction > 0 ? prepare_dt_fraction : dt_fraction; }
 };
@@ -74,73 +119,305 @@ inline constexpr double stable_dt_fraction = 0.3;
 inline constexpr int quick_particles = 1000;
 inline constexpr double quick_inertial_number = 1e-3;
 
-inline const char* to_string(Model m) { return m == Model::linear ? "linear" : "nonlinear"; }
-inline const char* to_string(Eq12Form f) {
-  return f == Eq12Form::cancelled ? "cancelled" : f == Eq12Form::held ? "held" : "printed";
+/// What the declaration of one option says: its name, the form of its value ("" for a switch), the
+/// unit, its meaning, and whether it sets what the run computes (then the checkpoint's fingerprint and
+/// summary.json's "parameters" carry it, under its key: the name without "--", '-' read as '_').
+struct Option {
+  std::string name;
+  const char* value;
+  const char* unit;
+  std::string meaning;
+  bool sets_the_run = true;
+  std::string note = "";  ///< said after the range in --help
+
+  std::string key() const {
+    std::string k = name.substr(2);
+    std::replace(k.begin(), k.end(), '-', '_');
+    return k;
+  }
+};
+
+/// A check of a number: its range as a message gives it, and the test.
+struct Check {
+  const char* range;
+  bool (*ok)(double);
+};
+
+/// Every option, declared once. `v` is called with each declaration and the field it sets:
+///   v.number(option, field, check), v.integer(option, field, lowest, highest[, word meaning 0]),
+///   v.choice(option, field), v.part(option, field, PartList), v.switch_(option, field), v.folder(option, field).
+/// A law's parameter takes its name, unit, meaning and check from microcontact's table (law_option).
+template <class O, class V>
+void declare_options(O& o, V&& v) {
+  namespace mc = microcontact;
+  const auto law_option = [](mc::Parameter p, std::string note) {
+    const mc::ParameterDeclaration& d = mc::declaration(p);
+    return Option{std::string("--") + d.name, "X", d.unit, std::string(d.symbol) + ", " + d.meaning, true, note};
+  };
+  v.choice(Option{"--model", "M", "", "nonlinear: R_nb from Eq. 12 at the axial strain (--eq12); linear: 10 kN"},
+           o.model);
+  v.number(Option{"--eta", "X", "1", "K_n / K_s (--eta-holds: which one stays at 6.2e8 N/m)"}, o.eta,
+           Check{"> 0", [](double x) { return x > 0; }});
+  v.law(law_option(mc::Parameter::mu, ""), mc::Parameter::mu, o.mu);
+  v.part(Option{"--rolling", "PART", "", "the rolling part (Eqs. 3-11)"}, o.rolling, mc::RollingParts{});
+  v.integer(Option{"--particles", "N", "", "disks; auto: from the grading at Fujian sand's size and --porosity"},
+            o.particles, 50, 1e6, "auto");
+  v.integer(Option{"--seed", "N", "", "of the placement"}, o.seed, 0, 18446744073709551615.0);
+  v.number(Option{"--strain-end", "X", "1", "axial strain at which the run ends"}, o.strain_end,
+           Check{"in (0, 0.3]", [](double x) { return x > 0 && x <= 0.3; }});
+  v.folder(Option{"--out", "DIR", "", "where the run's folder goes", false}, o.out);
+  v.switch_(Option{"--quick", "", "",
+                   "a look, not a rate-converged run: " + std::to_string(quick_particles) +
+                       " disks and --inertial-number " + mc::detail::shortest(quick_inertial_number) + " unless given"},
+            o.quick);
+  v.choice(Option{"--scalar", "S", "", "the laws' scalar"}, o.scalar);
+  v.choice(Option{"--ledger", "on|off", "", "book every joule (the energy figures and the self-check)"}, o.ledger);
+  v.number(Option{"--dt-fraction", "X", "1", "time step / the smallest critical step of one contact"}, o.dt_fraction,
+           Check{"in (0, 1]", [](double x) { return x > 0 && x <= 1; }});
+  v.number(Option{"--prepare-dt-fraction", "X", "1", "the same for the preparation; 0: --dt-fraction"},
+           o.prepare_dt_fraction, Check{"in (0, 1]", [](double x) { return x > 0 && x <= 1; }});
+  v.choice(Option{"--eq12", "FORM", "", "Eq. 12's form (docs/laws/bond_strength.md)"}, o.eq12);
+  v.choice(Option{"--stiffness", "S", "", "what Table 3's 6.2e8 N/m is: a contact's or a particle's"}, o.stiffness);
+  v.choice(Option{"--eta-holds", "K", "", "which stiffness stays at 6.2e8 N/m when --eta changes"}, o.eta_holds);
+  v.law(law_option(mc::Parameter::width, "0: --beta x the mean radius"), mc::Parameter::width, o.width);
+  v.number(Option{"--beta", "X", "1", "B / the mean radius"}, o.beta, Check{"> 0", [](double x) { return x > 0; }});
+  v.number(
+      Option{"--inertial-number", "X", "1", "I reached if the mean stress fell to half the confinement: sets the rate"},
+      o.inertial_number, Check{"in (0, 0.1]", [](double x) { return x > 0 && x <= 0.1; }});
+  v.number(Option{"--damping", "X", "1", "Cundall's local damping coefficient"}, o.damping,
+           Check{"in [0, 1)", [](double x) { return x >= 0 && x < 1; }});
+  v.number(Option{"--confining", "X", "MPa", "confining stress"}, o.confining,
+           Check{"> 0", [](double x) { return x > 0; }});
+  v.number(Option{"--porosity", "X", "1", "porosity the nominal disk sizes are scaled to (2D)"}, o.porosity,
+           Check{"in [0.1, 0.5]", [](double x) { return x >= 0.1 && x <= 0.5; }});
+  v.number(Option{"--compaction-friction", "X", "1", "friction of the isotropic compaction, before Table 3's"},
+           o.compaction_friction, Check{"in [0, 1]", [](double x) { return x >= 0 && x <= 1; }});
+  v.choice(Option{"--floaters", "RULE", "", "disks with fewer than 2 contacts before bonding"}, o.floaters);
+  v.integer(Option{"--confinement-steps", "N", "", "step budget of each servo stage of the preparation"},
+            o.confinement_steps, 2000, 1e8);
+  v.switch_(Option{"--force", "", "", "accept a time-step fraction beyond the largest measured stable"}, o.force);
+  v.integer(Option{"--checkpoint-every", "STEPS", "", "shearing steps between checkpoints (0: none)", false},
+            o.checkpoint_every, 1, 1e12);
+  v.folder(Option{"--resume", "DIR", "", "an interrupted run's folder to continue", false}, o.resume);
+  v.folder(Option{"--export-lammps", "DIR", "", "the prepared sample for LAMMPS (docs/lammps.md)", false},
+           o.export_lammps);
+  v.switch_(Option{"--help", "", "", "this text", false}, o.help);
 }
-inline const char* to_string(Stiffness s) { return s == Stiffness::particle ? "particle" : "contact"; }
-inline const char* to_string(EtaHolds h) { return h == EtaHolds::kn ? "kn" : "ks"; }
-inline const char* to_string(FloaterRule f) {
-  return f == FloaterRule::grow ? "grow" : f == FloaterRule::keep ? "keep" : "delete";
-}
-inline const char* to_string(Scalar s) { return s == Scalar::float32 ? "float" : "double"; }
 
 namespace detail {
-/// `v` in the fewest digits that read back as `v` (0.30000000000000004 is not written 0.3).
-inline std::string shortest(double v) {
-  char text[32];
-  for (int digits = 1; digits <= 17; ++digits) {
-    std::snprintf(text, sizeof text, "%.*g", digits, v);
-    if (std::strtod(text, nullptr) == v) break;
+inline std::string shortest(double v) { return microcontact::detail::shortest(v); }
+
+/// A field's text, as --help, the fingerprint and the JSON give it.
+inline std::string text(double v) { return shortest(v); }
+inline std::string text(const std::string& v) { return v; }
+inline std::string text(bool v) { return v ? "true" : "false"; }
+inline std::string text(int v) { return std::to_string(v); }
+inline std::string text(std::uint64_t v) { return std::to_string(v); }
+template <class E, class = decltype(Choices<E>::list)>
+std::string text(E v) {
+  return to_string(v);
+}
+template <class E>
+std::string choice_names(const E&) {
+  std::string names;
+  for (const auto& [name, value] : Choices<E>::list) names += (names.empty() ? "" : "|") + std::string(name);
+  return names;
+}
+inline std::string choice_names(const bool&) { return "on|off"; }
+
+/// Calls f(option, field) for each declaration: the visitors below that treat every kind alike.
+template <class F>
+struct EachField {
+  F f;
+  template <class T>
+  void number(const Option& o, T& field, Check) {
+    f(o, field);
   }
-  return text;
+  template <class T>
+  void law(const Option& o, microcontact::Parameter, T& field) {
+    f(o, field);
+  }
+  template <class T>
+  void integer(const Option& o, T& field, double, double, const char* = nullptr) {
+    f(o, field);
+  }
+  template <class T>
+  void choice(const Option& o, T& field) {
+    f(o, field);
+  }
+  template <class T, class L>
+  void part(const Option& o, T& field, L) {
+    f(o, field);
+  }
+  template <class T>
+  void switch_(const Option& o, T& field) {
+    f(o, field);
+  }
+  template <class T>
+  void folder(const Option& o, T& field) {
+    f(o, field);
+  }
+};
+template <class O, class F>
+void each_field(O& o, F f) {
+  declare_options(o, EachField<F>{f});
 }
 
+/// Parses the value of one option (argv[i] is the option; i moves past its value).
+struct Parser {
+  Options& o;
+  int argc;
+  const char* const* argv;
+  int& i;
+  const std::string& given;  // the option on the command line
+  bool matched = false;
+
+  bool is(const Option& option) {
+    if (matched || given != option.name) return false;
+    matched = true;
+    return true;
+  }
+  std::string value() {
+    if (i + 1 >= argc) throw usage_error("option " + given + " needs a value");
+    return argv[++i];
+  }
+  [[noreturn]] void refuse(const std::string& text, const std::string& range) {
+    throw usage_error("option " + given + ": '" + text + "' must be " + range);
+  }
+  double parse_number(const std::string& text) {
+    char* end = nullptr;
+    const double v = std::strtod(text.c_str(), &end);
+    if (text.empty() || *end != '\0' || !std::isfinite(v))
+      throw usage_error("option " + given + ": '" + text + "' is not a finite number");
+    return v;
+  }
+  void number(const Option& option, double& field, Check check) {
+    if (!is(option)) return;
+    const std::string text = value();
+    field = parse_number(text);
+    if (!check.ok(field)) refuse(text, check.range);
+  }
+  void law(const Option& option, microcontact::Parameter p, double& field) {
+    if (!is(option)) return;
+    const std::string text = value();
+    field = parse_number(text);
+    try {
+      microcontact::require(p, field);
+    } catch (const microcontact::invalid_parameter& e) {
+      throw usage_error("option " + given + ": " + e.what());
+    }
+  }
+  template <class T>
+  void integer(const Option& option, T& field, double lowest, double highest, const char* word = nullptr) {
+    if (!is(option)) return;
+    const std::string text = value();
+    if (word && text == word) {
+      field = 0;
+      return;
+    }
+    char* end = nullptr;
+    errno = 0;
+    const unsigned long long v = std::strtoull(text.c_str(), &end, 10);
+    const std::string range = "an integer in [" + shortest(lowest) + ", " + shortest(highest) + "]" +
+                              (word ? std::string(" or ") + word : std::string());
+    if (text.empty() || *end != '\0' || text.find_first_not_of("0123456789") != std::string::npos || errno == ERANGE ||
+        double(v) < lowest || double(v) > highest)
+      refuse(text, range);
+    field = T(v);
+  }
+  template <class E>
+  void choice(const Option& option, E& field) {
+    if (!is(option)) return;
+    const std::string text = value();
+    if constexpr (std::is_same_v<E, bool>) {
+      if (text != "on" && text != "off") refuse(text, "one of on|off");
+      field = text == "on";
+    } else {
+      for (const auto& [name, v] : Choices<E>::list)
+        if (text == name) {
+          field = v;
+          return;
+        }
+      refuse(text, "one of " + choice_names(field));
+    }
+  }
+  template <class L>
+  void part(const Option& option, std::string& field, L) {
+    if (!is(option)) return;
+    field = value();
+    if (!L::contains(field)) refuse(field, "one of " + L::names());
+  }
+  void switch_(const Option& option, bool& field) {
+    if (is(option)) field = true;
+  }
+  void folder(const Option& option, std::string& field) {
+    if (!is(option)) return;
+    field = value();
+    // A folder's name that starts with '-' is an option left without its value (--out --quick).
+    if (field.empty() || field[0] == '-')
+      throw usage_error("option " + given + ": '" + field +
+                        "' is not a folder's name (a folder whose name starts with '-' is written ./" + field + ")");
+  }
+};
+
+/// One line of --help per declaration.
+struct Usage {
+  std::string lines;
+  template <class T>
+  void line(const Option& option, const std::string& value, const T& field, const std::string& range = "") {
+    char head[64];
+    std::snprintf(head, sizeof head, "  %s %s", option.name.c_str(), value.c_str());
+    std::string l = head;
+    l.resize(std::max<std::size_t>(l.size() + 1, 34), ' ');
+    l += option.meaning;
+    if (*option.unit && std::string(option.unit) != "1") l += std::string(", ") + option.unit;
+    if (!range.empty()) l += ", " + range;
+    if (!option.note.empty()) l += "; " + option.note;
+    std::string shown = text(field);
+    if constexpr (std::is_same_v<T, bool>) shown = field ? "on" : "off";
+    if (*option.value && !shown.empty()) l += "; default " + shown;
+    lines += l + "\n";
+  }
+  template <class T>
+  void number(const Option& o, const T& field, Check c) {
+    line(o, o.value, field, c.range);
+  }
+  template <class T>
+  void law(const Option& o, microcontact::Parameter p, const T& field) {
+    line(o, o.value, field, microcontact::range_text(microcontact::declaration(p).range));
+  }
+  template <class T>
+  void integer(const Option& o, const T& field, double, double, const char* word = nullptr) {
+    line(o, word ? std::string(o.value) + "|" + word : o.value, field);
+  }
+  template <class T>
+  void choice(const Option& o, const T& field) {
+    line(o, choice_names(field), field);
+  }
+  template <class T, class L>
+  void part(const Option& o, const T& field, L) {
+    line(o, L::names(), field);
+  }
+  template <class T>
+  void switch_(const Option& o, const T& field) {
+    line(o, "", field);
+  }
+  template <class T>
+  void folder(const Option& o, const T& field) {
+    line(o, o.value, field);
+  }
+};
 }  // namespace detail
 
 inline std::string usage_text() {
-  return "usage: biaxial [--model nonlinear|linear] [--eta X] [--mu X] [--rolling " +
-         microcontact::RollingParts::names() +
-         "]\n"
-         "               [--particles N] [--seed N] [--strain-end X] [--out DIR]\n"
-         "               [--quick (" +
-         std::to_string(quick_particles) + " disks, --inertial-number " + detail::shortest(quick_inertial_number) +
-         ")]\n"
-         "               [--scalar double|float] [--ledger on|off] [--dt-fraction X] [--width B | --beta X]\n"
-         "               [--prepare-dt-fraction X] [--eq12 held|printed|cancelled]\n"
-         "               [--stiffness contact|particle] [--eta-holds ks|kn] [--particles auto]\n"
-         "               [--inertial-number X (default " +
-         detail::shortest(Options{}.inertial_number) +
-         ")] [--damping X] [--confining MPA] [--porosity X] [--force]\n"
-         "               [--compaction-friction X] [--floaters delete|grow|keep]\n"
-         "               [--confinement-steps N] [--export-lammps DIR] [--checkpoint-every STEPS]\n"
+  detail::Usage usage;
+  Options defaults;
+  declare_options(defaults, usage);
+  return "usage: biaxial [OPTION VALUE]...\n"
          "       biaxial --resume DIR [--checkpoint-every STEPS]\n"
-         "The paper's biaxial test (An et al. 2018, section 2.4); see docs/biaxial.md.\n";
+         "The paper's biaxial test (An et al. 2018, section 2.4); see docs/biaxial.md. Options:\n" +
+         usage.lines;
 }
-
-namespace detail {
-inline double parse_number(const std::string& option, const std::string& text) {
-  char* end = nullptr;
-  const double v = std::strtod(text.c_str(), &end);
-  if (text.empty() || *end != '\0' || !std::isfinite(v))
-    throw usage_error("option " + option + ": '" + text + "' is not a finite number");
-  return v;
-}
-
-inline void require(bool ok, const std::string& option, const std::string& text, const char* range) {
-  if (!ok) throw usage_error("option " + option + ": '" + text + "' must be " + range);
-}
-
-template <class E>
-E parse_choice(const std::string& option, const std::string& text, std::initializer_list<std::pair<const char*, E>> c) {
-  std::string names;
-  for (const auto& [name, value] : c) {
-    if (text == name) return value;
-    names += names.empty() ? name : std::string("|") + name;
-  }
-  throw usage_error("option " + option + ": '" + text + "' must be one of " + names);
-}
-}  // namespace detail
 
 /// Parses argv; throws usage_error naming the option on anything unknown, missing or out of range.
 /// `--quick` sets 1000 particles and an inertial number of 1e-3 (4 times the default rate), unless
@@ -148,131 +425,35 @@ E parse_choice(const std::string& option, const std::string& text, std::initiali
 inline Options parse_options(int argc, const char* const* argv) {
   Options o;
   o.command_line.assign(argv + std::min(argc, 1), argv + argc);
-  bool particles_given = false, rate_given = false;
   std::string run_option;  // one that --resume does not take
   std::vector<std::string> given;
+  const auto was_given = [&](const char* option) {
+    return std::find(given.begin(), given.end(), option) != given.end();
+  };
   for (int i = 1; i < argc; ++i) {
-    const std::string option = argv[i];
-    if (std::find(given.begin(), given.end(), option) != given.end())
-      throw usage_error("option " + option + " is given twice: give each option once");
+    const std::string option = std::string(argv[i]) == "-h" ? "--help" : argv[i];
+    if (was_given(option.c_str())) throw usage_error("option " + option + " is given twice: give each option once");
     given.push_back(option);
-    const auto value = [&]() -> std::string {
-      if (i + 1 >= argc) throw usage_error("option " + option + " needs a value");
-      return argv[++i];
-    };
-    // A folder's name that starts with '-' is an option left without its value (--out --quick).
-    const auto folder = [&]() -> std::string {
-      const std::string text = value();
-      if (text.empty() || text[0] == '-')
-        throw usage_error("option " + option + ": '" + text +
-                          "' is not a folder's name (a folder whose name starts with '-' is written ./" + text + ")");
-      return text;
-    };
-    const auto number = [&](const char* range, auto ok) {
-      const std::string text = value();
-      const double v = detail::parse_number(option, text);
-      detail::require(ok(v), option, text, range);
-      return v;
-    };
-    using detail::parse_choice;
     if (option != "--resume" && option != "--checkpoint-every" && run_option.empty()) run_option = option;
-    if (option == "--help" || option == "-h") {
-      o.help = true;
-    } else if (option == "--quick") {
-      o.quick = true;
-    } else if (option == "--force") {
-      o.force = true;
-    } else if (option == "--model") {
-      o.model = parse_choice<Model>(option, value(), {{"nonlinear", Model::nonlinear}, {"linear", Model::linear}});
-    } else if (option == "--rolling") {
-      o.rolling = value();
-      if (!microcontact::RollingParts::contains(o.rolling))
-        throw usage_error("option " + option + ": '" + o.rolling + "' must be one of " +
-                          microcontact::RollingParts::names());
-    } else if (option == "--scalar") {
-      o.scalar = parse_choice<Scalar>(option, value(), {{"double", Scalar::float64}, {"float", Scalar::float32}});
-    } else if (option == "--ledger") {
-      o.ledger = parse_choice<bool>(option, value(), {{"on", true}, {"off", false}});
-    } else if (option == "--eta") {
-      o.eta = number("> 0", [](double v) { return v > 0; });
-    } else if (option == "--mu") {
-      o.mu = number(">= 0", [](double v) { return v >= 0; });
-    } else if (option == "--particles" && i + 1 < argc && std::string(argv[i + 1]) == "auto") {
-      o.particles = 0;
-      particles_given = true;
-      ++i;
-    } else if (option == "--particles") {
-      const double v = number("an integer in [50, 1000000] or auto",
-                              [](double v) { return v >= 50 && v <= 1e6 && v == std::floor(v); });
-      o.particles = int(v);
-      particles_given = true;
-    } else if (option == "--seed") {
-      const std::string text = value();
-      char* end = nullptr;
-      errno = 0;
-      o.seed = std::strtoull(text.c_str(), &end, 10);
-      detail::require(
-          !text.empty() && *end == '\0' && text.find_first_not_of("0123456789") == std::string::npos && errno != ERANGE,
-          option, text, "an integer in [0, 18446744073709551615]");
-    } else if (option == "--strain-end") {
-      o.strain_end = number("in (0, 0.3]", [](double v) { return v > 0 && v <= 0.3; });
-    } else if (option == "--out") {
-      o.out = folder();
-    } else if (option == "--dt-fraction") {
-      o.dt_fraction = number("in (0, 1]", [](double v) { return v > 0 && v <= 1; });
-    } else if (option == "--prepare-dt-fraction") {
-      o.prepare_dt_fraction = number("in (0, 1]", [](double v) { return v > 0 && v <= 1; });
-    } else if (option == "--eq12") {
-      o.eq12 = parse_choice<Eq12Form>(
-          option, value(),
-          {{"printed", Eq12Form::printed}, {"cancelled", Eq12Form::cancelled}, {"held", Eq12Form::held}});
-    } else if (option == "--stiffness") {
-      o.stiffness = parse_choice<Stiffness>(option, value(),
-                                            {{"contact", Stiffness::contact}, {"particle", Stiffness::particle}});
-    } else if (option == "--eta-holds") {
-      o.eta_holds = parse_choice<EtaHolds>(option, value(), {{"ks", EtaHolds::ks}, {"kn", EtaHolds::kn}});
-    } else if (option == "--width") {
-      o.width = number("> 0 (m)", [](double v) { return v > 0; });
-    } else if (option == "--beta") {
-      o.beta = number("> 0", [](double v) { return v > 0; });
-    } else if (option == "--inertial-number") {
-      o.inertial_number = number("in (0, 0.1]", [](double v) { return v > 0 && v <= 0.1; });
-      rate_given = true;
-    } else if (option == "--damping") {
-      o.local_damping = number("in [0, 1)", [](double v) { return v >= 0 && v < 1; });
-    } else if (option == "--confining") {
-      o.confining_mpa = number("> 0 (MPa)", [](double v) { return v > 0; });
-    } else if (option == "--porosity") {
-      o.porosity = number("in [0.1, 0.5]", [](double v) { return v >= 0.1 && v <= 0.5; });
-    } else if (option == "--compaction-friction") {
-      o.compaction_friction = number("in [0, 1]", [](double v) { return v >= 0 && v <= 1; });
-    } else if (option == "--floaters") {
-      o.floaters = parse_choice<FloaterRule>(
-          option, value(), {{"delete", FloaterRule::remove}, {"grow", FloaterRule::grow}, {"keep", FloaterRule::keep}});
-    } else if (option == "--confinement-steps") {
-      o.confinement_steps = std::uint64_t(
-          number("an integer in [2000, 1e8]", [](double v) { return v >= 2000 && v <= 1e8 && v == std::floor(v); }));
-    } else if (option == "--export-lammps") {
-      o.export_lammps = folder();
-    } else if (option == "--checkpoint-every") {
-      o.checkpoint_every = std::uint64_t(number("an integer in [1, 1e12] (shearing steps)",
-                                                [](double v) { return v >= 1 && v <= 1e12 && v == std::floor(v); }));
-    } else if (option == "--resume") {
-      o.resume = folder();
-    } else {
-      throw usage_error("unknown option '" + option + "'");
-    }
+    detail::Parser parser{o, argc, argv, i, option};
+    declare_options(o, parser);
+    if (!parser.matched) throw usage_error("unknown option '" + option + "'");
   }
   if (!o.resume.empty() && !run_option.empty() && !o.help)
     throw usage_error(
         "option --resume takes no other option but --checkpoint-every (the run's own are in its "
         "checkpoint), not " +
         run_option);
-  if (std::find(given.begin(), given.end(), "--width") != given.end() &&
-      std::find(given.begin(), given.end(), "--beta") != given.end())
+  if (was_given("--width") && was_given("--beta"))
     throw usage_error("options --width and --beta both set the contact width B: give one");
-  if (o.quick && !particles_given) o.particles = quick_particles;
-  if (o.quick && !rate_given) o.inertial_number = quick_inertial_number;
+  for (const char* rolling_only : {"--width", "--beta"})
+    if (was_given(rolling_only) &&
+        !microcontact::RollingParts::reads(o.rolling).contains(microcontact::Parameter::width))
+      throw usage_error("option " + std::string(rolling_only) + ": the contact width B is not read by --rolling " +
+                        o.rolling + " (it is read by --rolling " +
+                        microcontact::RollingParts::readers(microcontact::Parameter::width) + ")");
+  if (o.quick && !was_given("--particles")) o.particles = quick_particles;
+  if (o.quick && !was_given("--inertial-number")) o.inertial_number = quick_inertial_number;
   for (const auto& [option, fraction] :
        {std::pair{"--dt-fraction", o.dt_fraction}, std::pair{"--prepare-dt-fraction", o.prepare_dt_fraction}})
     if (fraction > stable_dt_fraction && !o.force)

@@ -243,7 +243,7 @@ inline std::vector<double> sample_diameters(const Options& o) {
 /// (1) disks drawn from the grading, scaled to fill the box at `o.porosity`, placed at random with
 /// radii shrunk to an area fraction of 0.45, then grown back (radius expansion in the fixed box, at
 /// `o.compaction_friction`) until the walls feel the confining pressure; (2a) servo walls hold
-/// `o.confining_mpa` on all four sides at the compaction friction until equilibrium: every wall's
+/// `o.confining` on all four sides at the compaction friction until equilibrium: every wall's
 /// stress, averaged over a window, within 1 % and the unbalanced-force ratio below 1 %
 /// (detail::confine); (2b) the same with the run's laws (Table 3 friction); (3) the floating disks
 /// deleted, grown until they carry contacts (detail::grow_floaters) or kept (`o.floaters`), and the
@@ -292,7 +292,7 @@ Preparation prepare(World& world, const Options& o, const std::vector<double>& d
   dem2d::World<Compaction, Compaction> gen{Compaction{compaction}, Compaction{compaction}, settings};
   for (std::size_t i = 0; i < r.size(); ++i) gen.add_disk(T(at[i].x), T(at[i].y), T(r[i]), T(Sand::density));
   add_box(gen, Sand::width, Sand::height);
-  const double target = o.confining_mpa * 1e6;
+  const double target = o.confining * 1e6;
   const int chunk = 20;                                             // steps between radius updates
   const double fast = std::pow(1 / shrink, double(chunk) / 15000);  // full size in about 15,000 steps
   const double slow = 1 + 0.2 * target * double(world.settings().thickness) / double(compaction.kn);

@@ -31,9 +31,9 @@ struct Shearing {
   double inertial_number_max = 0;   ///< I = eps_dot d_mean sqrt(rho / p), over the output rows
   std::uint64_t steps = 0;
   double seconds = 0;
-  double cpu_seconds = 0;  ///< user + system time of the process over the stage (the machine may be shared)
-  double bond_strength_min = 0, bond_strength_max = 0;  ///< R_nb handed to the laws, N
-  dem2d::Energy energy;                                 ///< at the end
+  double cpu_seconds = 0;           ///< user + system time of the process over the stage (the machine may be shared)
+  double rnb_min = 0, rnb_max = 0;  ///< R_nb handed to the laws, N
+  dem2d::Energy energy;             ///< at the end
   // The loop's own bookkeeping, for a continuation from a checkpoint (checkpoint.hpp).
   bool started = false;   ///< the platens and servos are set and the tallies restarted
   double h0 = 0, a0 = 0;  ///< box height and area when shearing began, m, m^2
@@ -115,7 +115,7 @@ Shearing shear(World& world, const Options& o, double d_mean, double density, St
   const double seconds_before = out.seconds, cpu_before = out.cpu_seconds;
   auto& w = world.walls();
   if (!out.started) {
-    const double sigma_c = o.confining_mpa * 1e6;
+    const double sigma_c = o.confining * 1e6;
     out.strain_rate = o.inertial_number / (d_mean * std::sqrt(2 * density / sigma_c));
     const BoxState box0 = measure_box(world);
     out.h0 = box0.height, out.a0 = box0.width * box0.height;
@@ -128,7 +128,7 @@ Shearing shear(World& world, const Options& o, double d_mean, double density, St
       w[s].servo.max_speed = T(20 * out.strain_rate * box0.width);
     }
     world.reset_energy();
-    out.bond_strength_min = 1e300, out.bond_strength_max = 0;
+    out.rnb_min = 1e300, out.rnb_max = 0;
     out.started = true;
   }
   const double h0 = out.h0, a0 = out.a0;
@@ -159,7 +159,7 @@ Shearing shear(World& world, const Options& o, double d_mean, double density, St
     r.e_bond = e.bond_total();
     r.e_damping = e.damping();
     r.e_residual = e.residual();
-    r.bond_strength_n = double(strength(T(strain)));
+    r.rnb = double(strength(T(strain)));
     out.rows.push_back(r);
     out.cracks_by_mode.push_back(world.failures());
     if (b.mean_stress() > 0)
@@ -182,8 +182,8 @@ Shearing shear(World& world, const Options& o, double d_mean, double density, St
     }
     if (strain >= o.strain_end - 1e-12) break;
     const T rnb = strength(T(strain));
-    out.bond_strength_min = std::min(out.bond_strength_min, double(rnb));
-    out.bond_strength_max = std::max(out.bond_strength_max, double(rnb));
+    out.rnb_min = std::min(out.rnb_min, double(rnb));
+    out.rnb_max = std::max(out.rnb_max, double(rnb));
     world.set_bond_strength(rnb);
     world.step();
     ++out.steps;

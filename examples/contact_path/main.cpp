@@ -26,8 +26,8 @@ using contact_path::PathRow;
 template <class Law>
 int run(const Options& o, const std::vector<PathRow>& path, const std::string& source) {
   const Law law(o.parameters);
-  const ConstantStrength<double> constant(o.bond_strength);
-  const Eq12Strength<double> eq12;
+  const ConstantStrength<double> constant(o.rnb);
+  const Eq12InForm<double> eq12(o.eq12.value_or(Eq12Form::printed));
   typename Law::State state{};
   if (!o.unbonded) Law::install_bond(state);
   EnergyLedger<double> ledger;
@@ -42,7 +42,7 @@ int run(const Options& o, const std::vector<PathRow>& path, const std::string& s
     in.d_shear = row.us - previous.us;
     in.d_rotation = row.theta - previous.theta;
     StepContext<double> step;
-    step.bond_strength = o.eq12 ? eq12(row.eps) : constant();  // R_nb: once per step
+    step.rnb = o.eq12 ? eq12(row.eps) : constant();  // R_nb: once per step
     const Response<double> next = law.update(state, in, step, ledger);
     // Trapezoid rule along the path: the work of this step at the mean of the forces before and after it.
     work += 0.5 * ((force.fn + next.fn) * (row.un - previous.un) + (force.fs + next.fs) * in.d_shear +
@@ -67,7 +67,7 @@ int run(const Options& o, const std::vector<PathRow>& path, const std::string& s
     char line[512];
     std::snprintf(line, sizeof line,
                   "%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%d,%s,%.10g,%.10g,%.10g,%.10g,%.10g\n", row.un,
-                  row.us, row.theta, row.eps, next.fn, next.fs, next.m, step.bond_strength, Law::bonded(state) ? 1 : 0,
+                  row.us, row.theta, row.eps, next.fn, next.fs, next.m, step.rnb, Law::bonded(state) ? 1 : 0,
                   to_string(Law::failure(state)), stored, ledger.slip, ledger.rolling, ledger.bond_total(), work);
     out += line;
   }
@@ -82,8 +82,16 @@ template <template <class> class Rolling>
 using BondedLaw = ContactLaw<double, BondedNormal, BondedTangential, Rolling>;
 
 int dispatch(const Options& o, const std::vector<PathRow>& path, const std::string& source) {
-  return RollingParts::visit(o.rolling,
+  return RollingParts::visit(o.parts.rolling,
                              [&](auto part) { return run<BondedLaw<decltype(part)::template part>>(o, path, source); });
+}
+
+/// The stiffnesses of the chosen law, which the path reader needs (path_csv.hpp).
+contact_path::Stiffness stiffness_of(const Options& o) {
+  return RollingParts::visit(o.parts.rolling, [&](auto part) {
+    const BondedLaw<decltype(part)::template part> law(o.parameters);
+    return contact_path::Stiffness{law.normal_stiffness(), law.shear_stiffness(), law.rolling_stiffness()};
+  });
 }
 
 /// The input's name in messages: `<stdin>` for "-", else the path with its control bytes escaped.
@@ -115,12 +123,9 @@ int main(int argc, char** argv) {
       std::fputs(contact_path::usage().c_str(), stdout);
       return 0;
     }
-    // Every parameter is checked by the library, whichever law runs: the Eq. 9 law reads them all.
-    ConstantStrength<double>{options.bond_strength};
-    const BondedNonlinearContact<double> law{options.parameters};
-    path = read_input(options.path, {law.normal_stiffness(), law.shear_stiffness(), law.rolling_stiffness()});
+    path = read_input(options.path, stiffness_of(options));  // the law checks what its parts derive
   } catch (const invalid_parameter& e) {
-    std::fprintf(stderr, "contact_path: %s: %s\n", contact_path::option_for_parameter(e.name()).c_str(), e.what());
+    std::fprintf(stderr, "contact_path: --%s: %s\n", e.name().c_str(), e.what());
     return 2;
   } catch (const contact_path::input_error& e) {
     std::fprintf(stderr, "contact_path: %s\n", e.what());

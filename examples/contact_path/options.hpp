@@ -1,47 +1,63 @@
 /// @brief The command line of contact_path: options, their defaults and the parser (docs/contact_path.md).
 #pragma once
 
+#include <algorithm>
+#include <cstdio>
+#include <optional>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
+#include "microcontact/bond_strength.hpp"
 #include "microcontact/parameters.hpp"
 #include "microcontact/part_list.hpp"
 #include "parse.hpp"
 
 namespace contact_path {
 
-/// What the command line asks for. Defaults: An et al. (2018), Table 3, through Parameters.
+namespace mc = microcontact;
+
+/// What the command line asks for. The laws' parameters are the options `--NAME` of microcontact's
+/// parameter table, with its defaults (Table 3); the law is bonded, with the rolling part of --rolling.
 struct Options {
-  microcontact::Parameters<double> parameters;  ///< --kn --ks --mu --rtb --width
-  double bond_strength = 10410.0;               ///< --rnb, N: Eq. 12 at zero strain (Table 3 rounds it to 10 kN)
-  bool eq12 = false;                            ///< --rnb eq12: R_nb from Eq. 12 at each row's eps
-  std::string rolling = "simplified";           ///< --rolling: a name of microcontact::RollingParts (Eq. 11)
-  bool unbonded = false;                        ///< --unbonded: the contact starts without a bond
-  bool help = false;                            ///< --help / -h
-  std::string path = "-";                       ///< the input CSV; "-" is stdin
+  mc::Parameters<double> parameters;
+  mc::PartNames parts;                                             ///< --rolling sets parts.rolling
+  double rnb = mc::declaration(mc::Parameter::rnb).default_value;  ///< --rnb R, N: Eq. 12 at zero strain
+  std::optional<mc::Eq12Form> eq12;  ///< --rnb eq12/FORM: R_nb from Eq. 12 at each row's eps
+  std::vector<mc::Parameter> given;  ///< the parameters the command line set
+  bool unbonded = false;             ///< --unbonded: the contact starts without a bond
+  bool help = false;                 ///< --help / -h
+  std::string path = "-";            ///< the input CSV; "-" is stdin
 };
 
+/// The parameters a contact_path law may read, whatever --rolling chooses.
+inline bool offered(mc::Parameter p) {
+  return mc::NormalParts::reads("bonded").contains(p) || mc::TangentialParts::reads("bonded").contains(p) ||
+         !mc::RollingParts::readers(p).empty();
+}
+
 inline std::string usage() {
-  return "usage: contact_path [--kn 6.2e8] [--ks 6.2e8] [--mu 0.3] [--rnb 10410 | --rnb eq12] [--rtb 1e4]\n"
-         "                    [--width 4e-4] [--rolling " +
-         microcontact::RollingParts::names() +
-         "] [--unbonded]\n"
-         "                    [--] [PATH.csv | -]   (after --, PATH may start with -)\n"
-         "Drives one bonded contact along the displacement path in PATH.csv (columns un,us,theta[,eps];\n"
-         "stdin if '-' or no path) and prints its response as CSV. See docs/contact_path.md.\n";
+  std::string text = "usage: contact_path [--NAME VALUE ...] [--rnb eq12/" + mc::eq12_form_names() + "] [--rolling " +
+                     mc::RollingParts::names() +
+                     "]\n"
+                     "                    [--unbonded] [--] [PATH.csv | -]   (after --, PATH may start with -)\n"
+                     "Drives one bonded contact along the displacement path in PATH.csv (columns un,us,theta[,eps];\n"
+                     "stdin if '-' or no path) and prints its response as CSV. See docs/contact_path.md.\n"
+                     "Parameters (An et al. 2018, Table 3 by default); each must be read by the chosen law:\n";
+  for (const auto& d : mc::parameter_table) {
+    if (!offered(d.id)) continue;
+    char line[256];
+    std::snprintf(line, sizeof line, "  --%-9s %-7s %-4s default %-7s %s, %s\n", d.name, d.symbol, d.unit,
+                  mc::detail::shortest(d.default_value).c_str(), d.meaning, mc::range_text(d.range));
+    text += line;
+  }
+  return text;
 }
 
 /// A bad command line or a bad input file; main prints "contact_path: " + what() and exits 2.
 struct input_error : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
-
-/// The option that sets a Parameters field, for naming it in the library's invalid_parameter.
-inline std::string option_for_parameter(const std::string& parameter) {
-  if (parameter == "shear_strength") return "--rtb";
-  if (parameter == "bond_strength") return "--rnb";
-  return "--" + parameter;  // kn, ks, mu, width
-}
 
 inline Options parse_options(int argc, char** argv) {
   Options o;
@@ -60,35 +76,51 @@ inline Options parse_options(int argc, char** argv) {
       const std::string text = value();
       if (!parse_number(text, field)) throw input_error(arg + ": " + quote(text) + " is not a number");
     };
+    const mc::ParameterDeclaration* parameter = arg.rfind("--", 0) == 0 ? mc::find_parameter(arg.substr(2)) : nullptr;
     if (options_ended || !(arg.size() > 1 && arg[0] == '-')) {  // the path ("-": stdin)
       if (have_path) throw input_error("more than one input path: " + quote(o.path, 0) + " and " + quote(arg, 0));
       o.path = arg;
       have_path = true;
-    } else if (arg == "--kn") {
-      number(o.parameters.kn);
-    } else if (arg == "--ks") {
-      number(o.parameters.ks);
-    } else if (arg == "--mu") {
-      number(o.parameters.mu);
-    } else if (arg == "--rtb") {
-      number(o.parameters.shear_strength);
-    } else if (arg == "--width") {
-      number(o.parameters.width);
-    } else if (arg == "--rnb") {
-      const std::string text = value();
-      o.eq12 = text == "eq12";
-      if (!o.eq12 && !parse_number(text, o.bond_strength))
-        throw input_error(arg + ": " + quote(text) + " is neither a number nor 'eq12'");
+    } else if (parameter && offered(parameter->id)) {
+      if (std::find(o.given.begin(), o.given.end(), parameter->id) != o.given.end())
+        throw input_error(arg + ": given twice");
+      o.given.push_back(parameter->id);
+      if (parameter->id != mc::Parameter::rnb) {
+        number(*o.parameters.field(parameter->id));
+      } else {
+        const std::string text = value();
+        if (text.rfind("eq12/", 0) == 0) {
+          try {
+            o.eq12 = mc::parse_eq12_form(text.substr(5));
+          } catch (const std::invalid_argument& e) {
+            throw input_error(arg + ": " + e.what());
+          }
+        } else if (!parse_number(text, o.rnb)) {
+          throw input_error(arg + ": " + quote(text) + " is neither a number nor eq12/" + mc::eq12_form_names());
+        }
+      }
     } else if (arg == "--rolling") {
-      o.rolling = value();
-      if (!microcontact::RollingParts::contains(o.rolling))
-        throw input_error(arg + ": " + quote(o.rolling) + " is not one of " + microcontact::RollingParts::names());
+      o.parts.rolling = value();
+      if (!mc::RollingParts::contains(o.parts.rolling))
+        throw input_error(arg + ": " + quote(o.parts.rolling) + " is not one of " + mc::RollingParts::names());
     } else if (arg == "--unbonded") {
       o.unbonded = true;
     } else if (arg == "--help" || arg == "-h") {
       o.help = true;
     } else {
       throw input_error("unknown option " + quote(arg) + " (see --help)");
+    }
+  }
+  // The one policy of every host: a parameter the chosen law does not read is refused, and every one
+  // it reads is checked against its declaration.
+  for (const mc::Parameter p : o.given) {
+    const std::string option = std::string("--") + mc::declaration(p).name;
+    try {
+      mc::require_read(p, o.parts);
+      if (p != mc::Parameter::rnb) mc::require(p, *o.parameters.field(p));
+      if (p == mc::Parameter::rnb && !o.eq12) mc::require(p, o.rnb);
+    } catch (const std::invalid_argument& e) {
+      throw input_error(option + ": " + e.what());
     }
   }
   return o;

@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 #include "atom.h"
 #include "comm.h"
@@ -30,7 +32,6 @@ PairMicrocontact::PairMicrocontact(LAMMPS* lmp) : Pair(lmp) {
   one_coeff = 1;
   no_virial_fdotr_compute = 1;  // newton pair off: the ghosts carry no force, so the virial is tallied per pair
   finitecutflag = 1;
-  strength_ = microcontact::Eq12Strength<double>{}(0.0);
 }
 
 PairMicrocontact::~PairMicrocontact() {
@@ -43,75 +44,78 @@ PairMicrocontact::~PairMicrocontact() {
 }
 
 void PairMicrocontact::settings(int narg, char** arg) {
-  std::string normal = "bonded", tangential = "bonded", rolling = "simplified", damping = "none";
-  microcontact::Parameters<double> p;
+  namespace mc = microcontact;
+  mc::PartNames parts;
+  mc::Parameters<double> p;
+  std::vector<mc::Parameter> given;
   const auto number = [&](int k) { return utils::numeric(FLERR, arg[k], false, lmp); };
+  rnb_ = mc::declaration(mc::Parameter::rnb).default_value;
+  rnb_variable_.clear();
+  eq12_.reset();
   for (int k = 0; k < narg; k += 2) {
     const std::string key = arg[k];
     if (k + 1 >= narg) error->all(FLERR, "pair_style microcontact: keyword " + key + " needs a value");
     const std::string value = arg[k + 1];
-    if (key == "normal")
-      normal = value;
-    else if (key == "tangential")
-      tangential = value;
-    else if (key == "rolling")
-      rolling = value;
-    else if (key == "damping")
-      damping = value;
-    else if (key == "kn")
-      p.kn = number(k + 1);
-    else if (key == "ks")
-      p.ks = number(k + 1);
-    else if (key == "mu")
-      p.mu = number(k + 1);
-    else if (key == "rtb")
-      p.shear_strength = number(k + 1);
-    else if (key == "width")
-      p.width = number(k + 1);
-    else if (key == "residual")
-      p.residual = number(k + 1);
-    else if (key == "zeta_n")
-      p.damping_normal = number(k + 1);
-    else if (key == "zeta_s")
-      p.damping_shear = number(k + 1);
-    else if (key == "cutoff")
-      cutoff_ = number(k + 1);
-    else if (key == "partners")
-      partners_ = utils::inumeric(FLERR, arg[k + 1], false, lmp);
-    else if (key == "slip") {
-      if (value != "objective" && value != "lammps")
-        error->all(FLERR, "pair_style microcontact: slip objective|lammps");
-      lammps_slip_ = value == "lammps";
-    } else if (key == "strength") {
-      // eq12 (as printed), eq12/cancelled or eq12/held: the forms of docs/laws/bond_strength.md.
-      eq12_ = nullptr;
-      if (value == "eq12") eq12_ = microcontact::Eq12Strength<double>{};
-      if (value == "eq12/cancelled") eq12_ = microcontact::Eq12Strength<double>::cancelled();
-      if (value == "eq12/held") eq12_ = microcontact::HeldEq12Strength<double>{};
-      if (value.rfind("eq12", 0) == 0 && !eq12_)
-        error->all(FLERR, "pair_style microcontact: strength eq12|eq12/cancelled|eq12/held v_strain, not " + value);
-      if (eq12_) {
-        if (k + 2 >= narg) error->all(FLERR, "pair_style microcontact: strength " + value + " v_strain");
+    const mc::ParameterDeclaration* parameter = mc::find_parameter(key);
+    if (key == "normal") {
+      parts.normal = value;
+    } else if (key == "tangential") {
+      parts.tangential = value;
+    } else if (key == "rolling") {
+      parts.rolling = value;
+    } else if (key == "damping") {
+      parts.damping = value;
+    } else if (parameter && std::find(given.begin(), given.end(), parameter->id) != given.end()) {
+      error->all(FLERR, "pair_style microcontact: keyword " + key + " is given twice");
+    } else if (parameter && parameter->id == mc::Parameter::rnb) {
+      // rnb R (N), rnb v_name (R_nb itself, N) or rnb eq12/FORM v_strain (docs/laws/bond_strength.md).
+      given.push_back(parameter->id);
+      if (value.rfind("eq12/", 0) == 0) {
+        try {
+          eq12_.emplace(mc::parse_eq12_form(value.substr(5)));
+        } catch (const std::invalid_argument& e) {
+          error->all(FLERR, std::string("pair_style microcontact: rnb ") + e.what());
+        }
+        if (k + 2 >= narg || std::string(arg[k + 2]).rfind("v_", 0) != 0)
+          error->all(FLERR, "pair_style microcontact: rnb " + value + " needs the strain as a variable v_name");
         ++k;
       }
       const std::string v = arg[k + 1];
-      strength_variable_.clear();
       if (v.rfind("v_", 0) == 0)
-        strength_variable_ = v.substr(2);
-      else if (eq12_)
-        error->all(FLERR, "pair_style microcontact: strength " + value + " needs a variable v_name");
+        rnb_variable_ = v.substr(2);
       else
-        strength_ = number(k + 1);
+        rnb_ = number(k + 1);
+    } else if (parameter) {
+      given.push_back(parameter->id);
+      *p.field(parameter->id) = number(k + 1);
+    } else if (key == "cutoff") {
+      cutoff_ = number(k + 1);
+    } else if (key == "partners") {
+      partners_ = utils::inumeric(FLERR, arg[k + 1], false, lmp);
+    } else if (key == "slip") {
+      if (value != "objective" && value != "lammps")
+        error->all(FLERR, "pair_style microcontact: slip objective|lammps");
+      lammps_slip_ = value == "lammps";
     } else {
       error->all(FLERR, "pair_style microcontact: unknown keyword " + key);
     }
   }
-  if (strength_ < 0.0) error->all(FLERR, "pair_style microcontact: strength must be >= 0");
+  // The one policy of every host (parameters.hpp, part_list.hpp): a keyword the chosen parts do not read
+  // is refused, and a value outside its declared range is an error, never clamped.
+  try {
+    for (const mc::Parameter id : given) {
+      mc::require_read(id, parts);
+      if (id != mc::Parameter::rnb) mc::require(id, *p.field(id));
+    }
+    if (rnb_variable_.empty()) mc::require(mc::Parameter::rnb, rnb_);
+  } catch (const std::invalid_argument& e) {
+    error->all(FLERR, std::string("pair_style microcontact: ") + e.what());
+  }
   if (!(cutoff_ >= 0.0))
     error->all(FLERR, "pair_style microcontact: cutoff must be >= 0 m (0: twice the largest radius)");
   if (partners_ < 1) error->all(FLERR, "pair_style microcontact: partners must be at least 1");
   try {
-    loop_ = microcontact::lammps::make_loop(normal, tangential, rolling, damping, p);
+    loop_ = microcontact::lammps::make_loop(parts.normal, parts.tangential, parts.rolling, parts.damping, p);
   } catch (const std::exception& e) {
     error->all(FLERR, std::string("pair_style microcontact: ") + e.what());
   }
@@ -175,10 +179,10 @@ void PairMicrocontact::init_style() {
     error->all(FLERR, std::string("pair_style hybrid: microcontact may be one sub-style only: two would keep their "
                                   "contact states in one history (fix ") +
                           history_id + "), each overwriting the other's; give one microcontact with the summed law");
-  if (!strength_variable_.empty()) {
-    strength_index_ = input->variable->find(strength_variable_.c_str());
-    if (strength_index_ < 0 || !input->variable->equalstyle(strength_index_))
-      error->all(FLERR, "pair_style microcontact: " + strength_variable_ + " is not an equal-style variable");
+  if (!rnb_variable_.empty()) {
+    rnb_index_ = input->variable->find(rnb_variable_.c_str());
+    if (rnb_index_ < 0 || !input->variable->equalstyle(rnb_index_))
+      error->all(FLERR, "pair_style microcontact: " + rnb_variable_ + " is not an equal-style variable");
   }
   neighbor->request(this, instance_me);
 
@@ -216,11 +220,16 @@ double PairMicrocontact::memory_usage() {
   return Pair::memory_usage() + (allocated ? 2.0 * (atom->ntypes + 1) * (atom->ntypes + 1) * sizeof(double) : 0.0);
 }
 
-double PairMicrocontact::bond_strength() {
-  if (strength_variable_.empty()) return strength_;
-  const double value = input->variable->compute_equal(strength_index_);
-  if (eq12_) return eq12_(value);
-  return std::max(0.0, value);
+double PairMicrocontact::rnb() {
+  if (rnb_variable_.empty()) return rnb_;
+  const double value = input->variable->compute_equal(rnb_index_);
+  if (eq12_) return (*eq12_)(value);
+  try {
+    microcontact::require(microcontact::Parameter::rnb, value);  // as every host: refused, not clamped
+  } catch (const std::invalid_argument& e) {
+    error->all(FLERR, "pair_style microcontact: rnb v_" + rnb_variable_ + ": " + e.what());
+  }
+  return value;
 }
 
 microcontact::lammps::Frame PairMicrocontact::frame() {
@@ -246,7 +255,7 @@ void PairMicrocontact::compute(int eflag, int vflag) {
   ev_init(eflag, vflag);
   if (neighbor->ago == 0) history_->bind(list, *loop_, ledger_);
   microcontact::lammps::Frame frame = this->frame();
-  frame.step = {update->dt, bond_strength()};
+  frame.step = {update->dt, rnb()};
   frame.install_bonds = install_bonds_;
   frame.setup = update->setupflag != 0;
 

@@ -1,8 +1,8 @@
 /// @brief pair_style microcontact: the contact laws of An et al. (2018) for 2D disks in LAMMPS (docs/lammps.md).
 #pragma once
 
-#include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "law_loop.h"
@@ -31,21 +31,21 @@ class PairMicrocontact : public Pair {
   void account(double* out);
 
  private:
-  double bond_strength();             ///< R_nb of this step, N
+  double rnb();                       ///< R_nb of this step, N
   FixMicrocontactHistory* history();  ///< the history fix, made when missing
   microcontact::lammps::Frame frame();
 
   std::unique_ptr<microcontact::lammps::Loop> loop_;
   FixMicrocontactHistory* history_ = nullptr;
   bool lammps_slip_ = false;
-  bool install_bonds_ = false;          ///< at the next force computation
-  bool ledger_ = true;                  ///< book the energies: some compute microcontact is defined
-  double strength_ = 0.0;               ///< constant R_nb, N
-  std::string strength_variable_;       ///< or an equal-style variable: R_nb itself, or the strain of Eq. 12
-  int strength_index_ = -1;             ///< of that variable, found at init
-  std::function<double(double)> eq12_;  ///< R_nb of the strain variable: a form of Eq. 12, or empty
-  double cutoff_ = 0.0;                 ///< largest centre distance of a contact, m (0: twice the largest radius)
-  double contact_reach_ = 0.0;          ///< the cutoff in use: cutoff_ or twice the largest radius at init, m
+  bool install_bonds_ = false;                            ///< at the next force computation
+  bool ledger_ = true;                                    ///< book the energies: some compute microcontact is defined
+  double rnb_ = 0.0;                                      ///< constant R_nb, N
+  std::string rnb_variable_;                              ///< or an equal-style variable: R_nb, or Eq. 12's strain
+  int rnb_index_ = -1;                                    ///< of that variable, found at init
+  std::optional<microcontact::Eq12InForm<double>> eq12_;  ///< R_nb of the strain variable, or none
+  double cutoff_ = 0.0;         ///< largest centre distance of a contact, m (0: twice the largest radius)
+  double contact_reach_ = 0.0;  ///< the cutoff in use: cutoff_ or twice the largest radius at init, m
   int partners_ = 16;
 };
 

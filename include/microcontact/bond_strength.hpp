@@ -5,11 +5,14 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 #include <utility>
 #include <vector>
 
 #include "microcontact/check.hpp"
 #include "microcontact/error.hpp"
+#include "microcontact/parameters.hpp"
 
 namespace microcontact {
 
@@ -37,7 +40,7 @@ void require_bounds(T floor, T ceiling) {
 template <class T>
 class ConstantStrength {
  public:
-  explicit ConstantStrength(T value) : value_(value) { detail::require_non_negative("bond_strength", value); }
+  explicit ConstantStrength(T value) : value_(value) { require(Parameter::rnb, value); }
   T operator()(T = T(0)) const noexcept { return value_; }
 
  private:
@@ -160,6 +163,43 @@ class HeldEq12Strength {
  private:
   Eq12Strength<T> printed_{};
   std::vector<std::pair<double, double>> windows_;
+};
+
+/// The forms of Eq. 12 a host offers, named here once (docs/laws/bond_strength.md): as printed
+/// (clamped), with its poles cancelled, or held at R_nb(0) across the pole windows.
+enum class Eq12Form { printed, cancelled, held };
+inline constexpr std::array<std::pair<Eq12Form, const char*>, 3> eq12_forms{
+    {{Eq12Form::printed, "printed"}, {Eq12Form::cancelled, "cancelled"}, {Eq12Form::held, "held"}}};
+
+inline const char* to_string(Eq12Form f) noexcept { return eq12_forms[std::size_t(f)].second; }
+
+/// The form's names joined by `separator`: "printed|cancelled|held".
+inline std::string eq12_form_names(const char* separator = "|") {
+  std::string names;
+  for (const auto& [form, name] : eq12_forms) names += (names.empty() ? "" : separator) + std::string(name);
+  return names;
+}
+
+/// The form named `name`; throws std::invalid_argument naming the forms.
+inline Eq12Form parse_eq12_form(const std::string& name) {
+  for (const auto& [form, text] : eq12_forms)
+    if (name == text) return form;
+  throw std::invalid_argument("'" + name + "' is not a form of Eq. 12: " + eq12_form_names());
+}
+
+/// Eq. 12 in one of its forms, chosen at run time.
+template <class T>
+class Eq12InForm {
+ public:
+  explicit Eq12InForm(Eq12Form form)
+      : form_(form), eq12_(form == Eq12Form::cancelled ? Eq12Strength<T>::cancelled() : Eq12Strength<T>()) {}
+  T operator()(T strain) const noexcept { return form_ == Eq12Form::held ? held_(strain) : eq12_(strain); }
+  Eq12Form form() const noexcept { return form_; }
+
+ private:
+  Eq12Form form_;
+  Eq12Strength<T> eq12_;
+  HeldEq12Strength<T> held_;
 };
 
 /// Any callable of a scene variable, with the same clamping as Eq12Strength.

@@ -55,14 +55,20 @@ class ContactLaw {
                  std::conditional_t<has_bond, BondState, detail::NoBondState> {};
   static_assert(std::is_trivially_copyable_v<State>);
 
-  /// Validates the parameters that the parts use; throws invalid_parameter.
-  explicit ContactLaw(const Parameters<T>& p = {}) : normal_(p), tangential_(p), rolling_(p), damping_(p) {
+  /// The parameters the parts read (R_nb among them when a part has a bond): a host refuses any other.
+  static constexpr ParameterSet reads =
+      NormalPart::reads | TangentialPart::reads | RollingPart::reads | DampingPart::reads;
+
+  /// Checks the parameters that the parts read against their declarations (parameters.hpp), then the
+  /// quantities the parts derive from them; throws invalid_parameter.
+  explicit ContactLaw(const Parameters<T>& p = {})
+      : normal_(checked_parameters(p)), tangential_(p), rolling_(p), damping_(p) {
     if constexpr (contract::constant_stiffness<NormalPart>()) {
       kn_root_ = std::sqrt(normal_stiffness());
       // K_r follows the normal part's K_n (Eq. 4): with a constant K_n it is known here, once.
       if constexpr (RollingPart::present) {
-        detail::require_derived("kn", p.kn, rolling_stiffness(), "K_r = K_n B^2 / 12");
-        detail::require_derived("kn", p.kn, T(1) / rolling_stiffness(), "1 / K_r = 12 / (K_n B^2)");
+        require_derived("kn", p.kn, rolling_stiffness(), "K_r = K_n B^2 / 12");
+        require_derived("kn", p.kn, T(1) / rolling_stiffness(), "1 / K_r = 12 / (K_n B^2)");
       }
     }
     if constexpr (contract::constant_stiffness<TangentialPart>()) ks_root_ = std::sqrt(shear_stiffness());
@@ -99,7 +105,7 @@ class ContactLaw {
   }
 
   /// Advances one contact by one step. noexcept, allocation-free, no globals. Preconditions
-  /// (not re-checked): finite increments, step.bond_strength finite and >= 0, and for dashpots a
+  /// (not re-checked): finite increments, step.rnb finite and >= 0, and for dashpots a
   /// finite step and velocities and effective_mass finite and >= 0. With MICROCONTACT_CHECK defined
   /// (check.hpp) they are checked, and so are the forces returned: a failure aborts with its name.
   template <class Ledger = NullLedger>
@@ -122,8 +128,8 @@ class ContactLaw {
   }
 
   /// What the parts see of each other in the state `s` (the normal force and stiffness, the bond).
-  Coupling<T> coupling(const State& s, T bond_strength = T(0)) const noexcept {
-    Coupling<T> c = bond_coupling(s, bond_strength);
+  Coupling<T> coupling(const State& s, T rnb = T(0)) const noexcept {
+    Coupling<T> c = bond_coupling(s, rnb);
     c.fn = normal_.force(s);
     c.fn_compressive = detail::positive_part(c.fn);
     c.kn = normal_.stiffness(s, c);
@@ -149,16 +155,16 @@ class ContactLaw {
   T shear_stiffness(const State& s = {}) const noexcept { return tangential_.stiffness(s, coupling(s)); }
   T rolling_stiffness(const State& s = {}) const noexcept { return rolling_.stiffness(s, coupling(s)); }
 
-  const NormalPart& normal() const noexcept { return normal_; }
-  const TangentialPart& tangential() const noexcept { return tangential_; }
-  const RollingPart& rolling() const noexcept { return rolling_; }
-  const DampingPart& damping() const noexcept { return damping_; }
-
  private:
+  static const Parameters<T>& checked_parameters(const Parameters<T>& p) {
+    require(p, reads);
+    return p;
+  }
+
   /// The bond's share of a Coupling: R_nb, whether the bond holds and whether F_n may be tensile.
-  static Coupling<T> bond_coupling(const State& s, T bond_strength) noexcept {
+  static Coupling<T> bond_coupling(const State& s, T rnb) noexcept {
     Coupling<T> c;
-    c.bond_strength = bond_strength;
+    c.rnb = rnb;
     c.bonded = bonded(s);
     c.tension = NormalPart::bonded && c.bonded;
     return c;
@@ -167,7 +173,7 @@ class ContactLaw {
   template <class Ledger>
   Response<T> step_contact(State& s, const Increment<T>& in, const StepContext<T>& step,
                            Ledger& ledger) const noexcept {
-    Coupling<T> c = bond_coupling(s, step.bond_strength);  // the normal part fills in the rest
+    Coupling<T> c = bond_coupling(s, step.rnb);  // the normal part fills in the rest
     Response<T> r;
     if constexpr (has_bond) {
       if (c.bonded) {
@@ -185,7 +191,7 @@ class ContactLaw {
     detail::check<T, ContactLaw>("overlap", in.overlap, &s);
     detail::check<T, ContactLaw>("d_shear", in.d_shear, &s);
     detail::check<T, ContactLaw>("d_rotation", in.d_rotation, &s);
-    detail::check<T, ContactLaw>("bond_strength", step.bond_strength, &s, true);
+    detail::check<T, ContactLaw>("rnb", step.rnb, &s, true);
     if constexpr (DampingPart::present) {
       detail::check<T, ContactLaw>("dt", step.dt, &s, true);
       detail::check<T, ContactLaw>("normal_velocity", in.normal_velocity, &s);
@@ -286,7 +292,7 @@ class ContactLaw {
     if constexpr (DampingPart::present) {
       // After a break in this step the dashpots see the unbonded contact.
       if constexpr (has_bond) {
-        if (r.broke != Failure::none) c = coupling(s, c.bond_strength);
+        if (r.broke != Failure::none) c = coupling(s, c.rnb);
       }
       const bool shear_held = c.bonded && TangentialPart::bonded;
       const T shear_limit = shear_held ? std::numeric_limits<T>::infinity() : tangential_.limit(c);

@@ -12,7 +12,7 @@ struct Coupling {
   T fn_compressive = T(0);  ///< max(fn, 0), N: what the unbonded limits (slider, roller) see
   T kn = T(0);              ///< normal tangent stiffness dF_n/du_n at this step, N/m
   T kn_inverse = T(0);      ///< 1 / kn, m/N (the normal part's compliance)
-  T bond_strength = T(0);   ///< R_nb of this step, N (StepContext::bond_strength)
+  T rnb = T(0);             ///< R_nb of this step, N (StepContext::rnb)
   bool bonded = false;      ///< the contact's bond is intact at the start of the step
   bool tension = false;     ///< the normal part may carry tension now (bonded, and a bonded normal part)
 };

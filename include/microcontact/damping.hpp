@@ -19,6 +19,7 @@ class NoDamping {
   static constexpr bool present = false;
   static constexpr bool bonded = false;
   static constexpr const char* name = "none";
+  static constexpr ParameterSet reads{};
   explicit NoDamping(const Parameters<T>&) noexcept {}
 };
 
@@ -34,16 +35,13 @@ class ViscousDamping {
   static constexpr bool present = true;
   static constexpr bool bonded = false;
   static constexpr const char* name = "viscous";
+  static constexpr ParameterSet reads{Parameter::zeta_n, Parameter::zeta_s};
 
   explicit ViscousDamping(const Parameters<T>& p)
-      : two_zeta_normal_(T(2) * p.damping_normal),
-        two_zeta_shear_(T(2) * p.damping_shear),
-        no_tension_(p.damping_no_tension) {
-    detail::require_non_negative("damping_normal", p.damping_normal);
-    detail::require_non_negative("damping_shear", p.damping_shear);
+      : two_zeta_normal_(T(2) * p.zeta_n), two_zeta_shear_(T(2) * p.zeta_s), no_tension_(p.damping_no_tension) {
     if (!std::isfinite(two_zeta_normal_ + two_zeta_shear_))
-      throw invalid_parameter(std::isfinite(two_zeta_normal_) ? "damping_shear" : "damping_normal",
-                              double(std::isfinite(two_zeta_normal_) ? p.damping_shear : p.damping_normal),
+      throw invalid_parameter(std::isfinite(two_zeta_normal_) ? "zeta_s" : "zeta_n",
+                              double(std::isfinite(two_zeta_normal_) ? p.zeta_s : p.zeta_n),
                               "such that 2 zeta is finite");
   }
 

@@ -54,23 +54,19 @@ void require_non_negative(const char* name, T v) {
   if (!(std::isfinite(v) && v >= T(0))) throw invalid_parameter(name, double(v), shortest(v), "finite and >= 0");
 }
 
+}  // namespace detail
+
 /// A quantity derived from the parameter `name` (whose value is `given`) when the law is built: a
 /// stiffness such as K_r = K_n B^2 / 12 (Eq. 4), an inverse, a product. It must be finite and a normal
 /// number of T (not 0, subnormal or inf), or later products turn into 0, inf and NaN energies.
 template <class T>
 void require_derived(const char* name, T given, T derived, const char* what) {
   if (std::isfinite(derived) && derived >= std::numeric_limits<T>::min()) return;
-  std::string it = shortest(derived);
+  std::string it = detail::shortest(derived);
   if (std::isfinite(derived) && derived > T(0))
-    it += ", subnormal: below " + shortest(std::numeric_limits<T>::min());  // a nonzero below the normal range
-  throw invalid_parameter(name, double(given), shortest(given),
+    it += ", subnormal: below " + detail::shortest(std::numeric_limits<T>::min());  // a nonzero below the normal range
+  throw invalid_parameter(name, double(given), detail::shortest(given),
                           std::string("such that ") + what + " is finite and > 0 in this scalar (it is " + it + ")");
 }
 
-template <class T>
-void require_open_unit(const char* name, T v) {
-  if (!(v > T(0) && v < T(1))) throw invalid_parameter(name, double(v), shortest(v), "in (0, 1)");
-}
-
-}  // namespace detail
 }  // namespace microcontact

@@ -21,8 +21,8 @@ struct Increment {
 /// Scene quantities, the same for every contact of a step.
 template <class T>
 struct StepContext {
-  T dt = T(0);             ///< time step, s (dashpots only)
-  T bond_strength = T(0);  ///< R_nb, normal bond strength, N: finite and >= 0 (bond_strength.hpp)
+  T dt = T(0);   ///< time step, s (dashpots only)
+  T rnb = T(0);  ///< R_nb, normal bond strength, N: finite and >= 0 (bond_strength.hpp)
 };
 
 /// What one update returns: forces after the step, and the failure that happened in it.

@@ -18,13 +18,13 @@ class LinearNormal {
   static constexpr bool bonded = false;
   static constexpr bool constant_stiffness = true;
   static constexpr const char* name = "linear";
+  static constexpr ParameterSet reads{Parameter::kn};
   struct State {
     T fn = T(0);  ///< normal spring force, N (positive = compression)
   };
 
   explicit LinearNormal(const Parameters<T>& p) : kn_(p.kn), inverse_kn_(T(1) / p.kn) {
-    detail::require_positive("kn", p.kn);
-    detail::require_derived("kn", p.kn, inverse_kn_, "1 / K_n");
+    require_derived("kn", p.kn, inverse_kn_, "1 / K_n");
   }
 
   /// Eq. 1, a total formulation: F_n = K_n u_n (negative in tension).
@@ -57,9 +57,10 @@ class BondedNormal : public LinearNormal<T> {
  public:
   static constexpr bool bonded = true;
   static constexpr const char* name = "bonded";
+  static constexpr ParameterSet reads{Parameter::kn, Parameter::rnb};
   using LinearNormal<T>::LinearNormal;
   static bool breaks(const typename LinearNormal<T>::State&, T fn, const Coupling<T>& c) noexcept {
-    return fn < -c.bond_strength;
+    return fn < -c.rnb;
   }
 };
 

@@ -74,6 +74,7 @@ MICROCONTACT_DETECT(has_apply, S<P>(std::as_const(part<P>()).apply(std::declval<
                                                                    std::declval<const StepContext<S<P>>&>(),
                                                                    coupling<P>(), S<P>(), S<P>(), S<P>())))
 MICROCONTACT_DETECT(has_constant_stiffness, bool(P::constant_stiffness))
+MICROCONTACT_DETECT(has_reads, ParameterSet(P::reads))
 #undef MICROCONTACT_DETECT
 
 /// The members every part has, whatever its slot.
@@ -83,6 +84,8 @@ constexpr bool common() {
   static_assert(has_flags<P>::value,
                 "part contract: missing 'static constexpr bool present', 'bonded' or 'const char* name'");
   static_assert(has_parameters_constructor<P>::value, "part contract: missing 'explicit P(const Parameters<T>&)'");
+  static_assert(has_reads<P>::value,
+                "part contract: missing 'static constexpr ParameterSet reads' (the parameters it reads; {} for none)");
   return true;
 }
 

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "microcontact/absent_spring.hpp"
 #include "microcontact/coupling.hpp"
 #include "microcontact/elastic_plastic.hpp"
 #include "microcontact/error.hpp"
@@ -12,33 +13,9 @@
 
 namespace microcontact {
 
-/// No rolling resistance: no moment, no state.
+/// No rolling resistance: no moment, no state (absent_spring.hpp).
 template <class T>
-class NoRolling {
- public:
-  using Scalar = T;
-  static constexpr bool present = false;
-  static constexpr bool bonded = false;
-  static constexpr const char* name = "none";
-  struct State {};
-
-  explicit NoRolling(const Parameters<T>&) noexcept {}
-  static constexpr T trial(State&, const Increment<T>&, const Coupling<T>&, T& damage) noexcept {
-    damage = T(0);
-    return T(0);
-  }
-  static constexpr T return_map(const State&, T, const Coupling<T>&, T& dissipated) noexcept {
-    dissipated = T(0);
-    return T(0);
-  }
-  static constexpr bool breaks(const State&, T, const Coupling<T>&) noexcept { return false; }
-  static void store(State&, T) noexcept {}
-  static constexpr T force(const State&) noexcept { return T(0); }
-  static constexpr T limit(const Coupling<T>&) noexcept { return T(0); }
-  static constexpr T stiffness(const State&, const Coupling<T>&) noexcept { return T(0); }
-  static constexpr T energy(const State&, const Coupling<T>&) noexcept { return T(0); }
-  static void mirror(State&) noexcept {}
-};
+using NoRolling = AbsentSpring<T, Slot::rolling>;
 
 /// The unbonded rolling law (Eqs. 3-4 and 8): incremental spring M += K_r dtheta with
 /// K_r = K_n B^2 / 12, K_n the normal part's stiffness of this step, limited to
@@ -50,6 +27,7 @@ class PlasticRolling {
   static constexpr bool present = true;
   static constexpr bool bonded = false;
   static constexpr const char* name = "plastic";
+  static constexpr ParameterSet reads{Parameter::width};
   struct State {
     T m = T(0);  ///< rolling moment, N m (the sign of theta under elastic loading)
   };
@@ -58,9 +36,8 @@ class PlasticRolling {
       : width_squared_over_12_(p.width * p.width / T(12)),
         twelve_over_width_squared_(T(12) / (p.width * p.width)),
         sixth_width_(p.width / T(6)) {
-    detail::require_positive("width", p.width);
-    detail::require_derived("width", p.width, width_squared_over_12_, "B^2 / 12");
-    detail::require_derived("width", p.width, twelve_over_width_squared_, "12 / B^2");
+    require_derived("width", p.width, width_squared_over_12_, "B^2 / 12");
+    require_derived("width", p.width, twelve_over_width_squared_, "12 / B^2");
   }
 
   T trial(State& s, const Increment<T>& in, const Coupling<T>& c, T& damage) const noexcept {
@@ -97,12 +74,13 @@ class SimplifiedRolling : public PlasticRolling<T> {
  public:
   static constexpr bool bonded = true;
   static constexpr const char* name = "simplified";
+  static constexpr ParameterSet reads{Parameter::width, Parameter::rnb};
   using PlasticRolling<T>::PlasticRolling;
   using State = typename PlasticRolling<T>::State;
 
   /// Eq. 11: theta >= theta_0' = 2 (sqrt(3) R_nb + F_n) / (K_n B), as a moment.
   bool breaks(const State&, T m, const Coupling<T>& c) const noexcept {
-    return std::abs(m) > this->sixth_width_ * (sqrt3 * c.bond_strength + c.fn);
+    return std::abs(m) > this->sixth_width_ * (sqrt3 * c.rnb + c.fn);
   }
 
  private:
@@ -125,24 +103,23 @@ class NonlinearRolling : public PlasticRolling<T> {
  public:
   static constexpr bool bonded = true;
   static constexpr const char* name = "nonlinear";
+  static constexpr ParameterSet reads{Parameter::width, Parameter::rnb, Parameter::residual};
   struct State : Plastic::State {
     T theta = T(0);      ///< relative rotation since the bond was installed, rad
     T theta_max = T(0);  ///< largest |theta| reached (damage), rad
   };
 
   explicit NonlinearRolling(const Parameters<T>& p)
-      : Plastic(p), two_over_width_(T(2) / p.width), sqrt_residual_(std::sqrt(p.residual)) {
-    detail::require_open_unit("residual", p.residual);
-  }
+      : Plastic(p), two_over_width_(T(2) / p.width), sqrt_residual_(std::sqrt(p.residual)) {}
 
   /// theta_0 of Eq. 9, rad.
-  T theta0(const Coupling<T>& c) const noexcept { return two_over_width_ * (c.bond_strength + c.fn) * c.kn_inverse; }
+  T theta0(const Coupling<T>& c) const noexcept { return two_over_width_ * (c.rnb + c.fn) * c.kn_inverse; }
 
   /// Eq. 9 envelope at |theta| = a.
   T envelope(T a, const Coupling<T>& c) const noexcept {
     const T t0 = theta0(c);
     if (a <= t0) return c.kn * this->width_squared_over_12_ * a;
-    const T m0 = this->sixth_width_ * (c.bond_strength + c.fn);
+    const T m0 = this->sixth_width_ * (c.rnb + c.fn);
     const T ratio = t0 / a;
     return (m0 - this->limit(c)) * ratio * ratio + this->limit(c);
   }

@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "microcontact/absent_spring.hpp"
 #include "microcontact/coupling.hpp"
 #include "microcontact/elastic_plastic.hpp"
 #include "microcontact/error.hpp"
@@ -11,34 +12,9 @@
 
 namespace microcontact {
 
-/// Frictionless: no tangential force, no state.
+/// Frictionless: no tangential force, no state (absent_spring.hpp).
 template <class T>
-class NoTangential {
- public:
-  using Scalar = T;
-  static constexpr bool present = false;
-  static constexpr bool bonded = false;
-  static constexpr bool constant_stiffness = true;
-  static constexpr const char* name = "none";
-  struct State {};
-
-  explicit NoTangential(const Parameters<T>&) noexcept {}
-  static constexpr T trial(State&, const Increment<T>&, const Coupling<T>&, T& damage) noexcept {
-    damage = T(0);
-    return T(0);
-  }
-  static constexpr T return_map(const State&, T, const Coupling<T>&, T& dissipated) noexcept {
-    dissipated = T(0);
-    return T(0);
-  }
-  static constexpr bool breaks(const State&, T, const Coupling<T>&) noexcept { return false; }
-  static void store(State&, T) noexcept {}
-  static constexpr T force(const State&) noexcept { return T(0); }
-  static constexpr T limit(const Coupling<T>&) noexcept { return T(0); }
-  static constexpr T stiffness(const State&, const Coupling<T>&) noexcept { return T(0); }
-  static constexpr T energy(const State&, const Coupling<T>&) noexcept { return T(0); }
-  static void mirror(State&) noexcept {}
-};
+using NoTangential = AbsentSpring<T, Slot::tangential>;
 
 /// Incremental spring F_s += K_s du_s (Eq. 2) with the Coulomb slider
 /// |F_s| <= mu max(F_n, 0): elastic-perfectly-plastic.
@@ -50,17 +26,15 @@ class CoulombTangential {
   static constexpr bool bonded = false;
   static constexpr bool constant_stiffness = true;
   static constexpr const char* name = "coulomb";
+  static constexpr ParameterSet reads{Parameter::ks, Parameter::mu};
   struct State {
     T fs = T(0);  ///< tangential spring force, N (the sign of u_s under elastic loading)
   };
 
   explicit CoulombTangential(const Parameters<T>& p) : ks_(p.ks), inverse_ks_(T(1) / p.ks), mu_(p.mu) {
-    detail::require_positive("ks", p.ks);
-    detail::require_derived("ks", p.ks, inverse_ks_, "1 / K_s");
-    detail::require_non_negative("mu", p.mu);
+    require_derived("ks", p.ks, inverse_ks_, "1 / K_s");
   }
 
-  T friction() const noexcept { return mu_; }
   T trial(State& s, const Increment<T>& in, const Coupling<T>&, T& damage) const noexcept {
     damage = T(0);
     return s.fs + ks_ * in.d_shear;
@@ -92,16 +66,14 @@ class BondedTangential : public CoulombTangential<T> {
  public:
   static constexpr bool bonded = true;
   static constexpr const char* name = "bonded";
-  explicit BondedTangential(const Parameters<T>& p) : CoulombTangential<T>(p), strength_(p.shear_strength) {
-    detail::require_non_negative("shear_strength", p.shear_strength);
-  }
-  T strength() const noexcept { return strength_; }
+  static constexpr ParameterSet reads = CoulombTangential<T>::reads | ParameterSet{Parameter::rtb};
+  explicit BondedTangential(const Parameters<T>& p) : CoulombTangential<T>(p), rtb_(p.rtb) {}
   bool breaks(const typename CoulombTangential<T>::State&, T fs, const Coupling<T>&) const noexcept {
-    return std::abs(fs) > strength_;
+    return std::abs(fs) > rtb_;
   }
 
  private:
-  T strength_;
+  T rtb_;
 };
 
 }  // namespace microcontact

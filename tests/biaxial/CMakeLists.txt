@@ -1,5 +1,5 @@
 # tests/biaxial: the grading and placement units, and the biaxial example end to end (quick mode).
-add_executable(biaxial_unit_tests test_grading.cpp test_behaviour.cpp)
+add_executable(biaxial_unit_tests test_grading.cpp test_behaviour.cpp test_options.cpp)
 target_include_directories(biaxial_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/examples/biaxial)
 target_link_libraries(biaxial_unit_tests PRIVATE microcontact::microcontact microcontact_strict Catch2::Catch2WithMain)
 catch_discover_tests(biaxial_unit_tests PROPERTIES FAIL_REGULAR_EXPRESSION "No tests ran")
@@ -90,6 +90,9 @@ if(TARGET biaxial)
                    -DSTATUS=3 "-DMESSAGE=biaxial: self-check failed: " -DKEPT=summary.json
                    -DOUT=${CMAKE_CURRENT_BINARY_DIR}/unstable -P ${expect_failure})
   set_tests_properties(biaxial.self_check.unstable PROPERTIES TIMEOUT 300)
+  # docs/biaxial.md's options are the program's --help (check_help.py).
+  add_test(NAME biaxial.docs.help COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/check_help.py
+                                          $<TARGET_FILE:biaxial> ${PROJECT_SOURCE_DIR}/docs/biaxial.md)
 endif()
 
 # The numbers of docs/biaxial.md and performance.md are filled from the committed default run (examples/biaxial/fill_docs.py).

@@ -9,7 +9,7 @@ import sys
 import xml.etree.ElementTree as ET
 
 HEADER = ("axial_strain,deviatoric_stress_mpa,volumetric_strain,microcracks,e_boundary,e_strain,e_friction,"
-          "e_rolling,e_kinetic,e_bond,e_damping,e_residual,bond_strength_n")
+          "e_rolling,e_kinetic,e_bond,e_damping,e_residual,rnb")
 KEYS = ["run_id", "resumes", "particles", "contacts_bonded_initial", "peak_deviatoric_stress_mpa", "axial_strain_at_peak",
         "microcracks_final", "microcracks_by_mode", "inertial_number_max", "energy_residual_relative", "steps",
         "wall_seconds", "dt_s", "strain_rate_per_s", "ns_per_particle_step", "peak_rss_mb", "energies_final_j",
@@ -60,7 +60,7 @@ def main(out, residual_bound, inertial_bound):
         check(min(col[name]) >= 0, f"{name} negative")
     # R_nb as handed to the laws: Eq. 12 at zero strain is a0 / b0 = 10410 N; held across its poles
     # (the default), it never reaches the floor 0 and never exceeds the ceiling 2 R_nb(0).
-    rnb = col["bond_strength_n"]
+    rnb = col["rnb"]
     check(abs(rnb[0] - 10410.0) <= 1e-6 * 10410.0, f"R_nb at zero strain is {rnb[0]} N, not 10410 N (Eq. 12)")
     check(all(0 < r <= 2 * 10410.0 for r in rnb), f"R_nb leaves (0, 20820] N: {min(rnb)} to {max(rnb)}")
 

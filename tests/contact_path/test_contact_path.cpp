@@ -295,7 +295,7 @@ TEST_CASE("Eq. 2 and Eq. 15: cyclic_shear: |F_s| <= mu F_n once broken and 4 mu 
 }
 
 TEST_CASE("Eq. 12: eq12_strain_sweep: R_nb(eps) as printed and the bond breaks where R_nb < -F_n", "[contact_path]") {
-  const Table t = run_table("eq12_strain_sweep.csv", "--rnb eq12");
+  const Table t = run_table("eq12_strain_sweep.csv", "--rnb eq12/printed");
   const double tension = kn * 5e-6;  // the path holds u_n = -5e-6 m
   // docs/paper.md, section 3, evaluated by hand (printed there to 5 significant digits).
   const std::map<int, double> by_hand{{0, 10410},     {20, 10466.5},  {50, 10671.3},  {66, 798.7},   {80, 12221.5},
@@ -312,7 +312,7 @@ TEST_CASE("Eq. 12: eq12_strain_sweep: R_nb(eps) as printed and the bond breaks w
   for (std::size_t i = 0; i < b; ++i) CHECK(t["rnb"][i] >= tension);
   CHECK_THAT(t["eps"][b], WithinAbs(0.066, 1e-12));
 
-  SECTION("without --rnb eq12 the eps column is carried through and R_nb stays constant") {
+  SECTION("without --rnb eq12/printed the eps column is carried through and R_nb stays constant") {
     const Table c = run_table("eq12_strain_sweep.csv");
     CHECK(c["eps"] == t["eps"]);
     for (std::size_t i = 0; i < c.size(); ++i) CHECK(c["rnb"][i] == rnb);
@@ -325,7 +325,7 @@ TEST_CASE("Energy: work = e_strain + e_slip + e_roll + e_bond on every bundled p
   const auto path = GENERATE(as<std::string>{}, "demo.csv", "tension_to_break.csv", "shear_to_break.csv",
                              "rolling_to_break.csv", "cyclic_shear.csv", "eq12_strain_sweep.csv");
   const auto options = GENERATE(as<std::string>{}, "", "--rolling none", "--rolling plastic", "--rolling nonlinear",
-                                "--rnb eq12", "--unbonded");
+                                "--rnb eq12/printed", "--unbonded");
   INFO(path << " " << options);
   const Table t = run_table(path, options);
   // The trapezoid rule is exact on elastic steps and on slip at a constant limit. A break step
@@ -373,10 +373,16 @@ TEST_CASE("contact_path: bad options exit 2 with one message naming the option",
     expect_rejected(run("--kn -5 " + demo), {"--kn: invalid parameter 'kn' = -5: must be finite and > 0"});
     expect_rejected(run("--ks 0 " + demo), {"--ks: invalid parameter 'ks' = 0"});
     expect_rejected(run("--mu -1 " + demo), {"--mu: invalid parameter 'mu' = -1"});
-    expect_rejected(run("--rtb -1 " + demo), {"--rtb: invalid parameter 'shear_strength' = -1"});
-    expect_rejected(run("--rnb -3 " + demo), {"--rnb: invalid parameter 'bond_strength' = -3"});
+    expect_rejected(run("--rtb -1 " + demo), {"--rtb: invalid parameter 'rtb' = -1"});
+    expect_rejected(run("--rnb -3 " + demo), {"--rnb: invalid parameter 'rnb' = -3"});
     expect_rejected(run("--width 0 " + demo), {"--width: invalid parameter 'width' = 0"});
-    expect_rejected(run("--width 0 --rolling none " + demo), {"--width: invalid parameter 'width' = 0"});
+    expect_rejected(run("--width 0 --rolling none " + demo),
+                    {"--width: parameter 'width' is not read by the law normal=bonded tangential=bonded rolling=none "
+                     "damping=none (it is read by rolling=plastic|simplified|nonlinear)"});
+    expect_rejected(run("--residual 0.5 " + demo),
+                    {"--residual: parameter 'residual' is not read", "rolling=nonlinear"});
+    expect_rejected(run("--residual 1 --rolling nonlinear " + demo),
+                    {"--residual: invalid parameter 'residual' = 1: must be in (0, 1)"});
     expect_rejected(run("--kn inf " + demo), {"--kn: invalid parameter 'kn' = inf"});
     expect_rejected(run("--kn nan " + demo), {"--kn: invalid parameter 'kn' = nan"});
   }
@@ -386,7 +392,11 @@ TEST_CASE("contact_path: bad options exit 2 with one message naming the option",
     expect_rejected(run(demo + " --kn"), {"--kn: missing value"});
     expect_rejected(run("--kn abc " + demo), {"--kn: 'abc' is not a number"});
     expect_rejected(run("--width 1e-4m " + demo), {"--width: '1e-4m' is not a number"});
-    expect_rejected(run("--rnb eq13 " + demo), {"--rnb: 'eq13'"});
+    expect_rejected(run("--rnb eq13 " + demo), {"--rnb: 'eq13' is neither a number nor eq12/printed|cancelled|held"});
+    expect_rejected(run("--rnb eq12/bogus " + demo),
+                    {"--rnb: 'bogus' is not a form of Eq. 12: printed|cancelled|held"});
+    expect_rejected(run("--zeta_n 0.1 " + demo), {"unknown option '--zeta_n'"});
+    expect_rejected(run("--mu 0.1 --mu 0.2 " + demo), {"--mu: given twice"});
   }
   SECTION("input files") {
     expect_rejected(run("'" + paths + "/no_such_path.csv'"), {"cannot open", "no_such_path.csv"});
@@ -494,14 +504,15 @@ TEST_CASE("contact_path: a directory or an unreadable file is named with the cau
 
 TEST_CASE("contact_path: the sed example of docs/contact_path.md shows the lines it names", "[contact_path][docs]") {
   std::istringstream doc(slurp(CONTACT_PATH_DOC));
-  const std::string command = "$ contact_path --rnb eq12 examples/contact_path/paths/eq12_strain_sweep.csv | sed -n '";
+  const std::string command =
+      "$ contact_path --rnb eq12/printed examples/contact_path/paths/eq12_strain_sweep.csv | sed -n '";
   std::string line;
   while (std::getline(doc, line) && line.rfind(command, 0) != 0) {
   }
   REQUIRE(line.rfind(command, 0) == 0);
   int first = 0, last = 0;
   REQUIRE(std::sscanf(line.c_str() + command.size(), "%d,%dp'", &first, &last) == 2);
-  std::istringstream out(run_path("eq12_strain_sweep.csv", "--rnb eq12").out);
+  std::istringstream out(run_path("eq12_strain_sweep.csv", "--rnb eq12/printed").out);
   std::vector<std::string> output;
   for (std::string row; std::getline(out, row);) output.push_back(row);
   REQUIRE(last <= int(output.size()));

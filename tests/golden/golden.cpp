@@ -35,7 +35,7 @@ std::vector<Row> drive(const std::vector<contact_path::PathRow>& path, bool eq12
   const Eq12Strength<double> strength;
   std::vector<Row> rows;
   for (const auto& p : path) {
-    c.step.bond_strength = eq12 ? strength(p.eps) : 1e4;
+    c.step.rnb = eq12 ? strength(p.eps) : 1e4;
     const Response<double> r = c.move_to({p.un, p.us, p.theta});
     const EnergyLedger<double>& l = c.ledger;
     rows.push_back({r.fn, r.fs, r.m, double(c.law.bonded(c.state)), double(int(c.law.failure(c.state))),

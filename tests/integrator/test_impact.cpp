@@ -39,7 +39,7 @@ TEST_CASE("Viscous damping: restitution of the linear dashpot, with and without 
   const double zeta = GENERATE(0.1, 0.3, 0.6);
   Parameters<double> p;
   p.mu = 0;
-  p.damping_normal = zeta;
+  p.zeta_n = zeta;
   const double root = std::sqrt(1 - zeta * zeta);
   const double e_free = std::exp(-pi * zeta / root);
   const double phase = pi - std::atan2(2 * zeta * root, 1 - 2 * zeta * zeta);
@@ -67,7 +67,7 @@ TEST_CASE("Viscous damping: restitution of the linear dashpot, with and without 
 TEST_CASE("Viscous damping: the dashpots' work closes the energy budget of the impact", "[impact][damping][energy]") {
   Parameters<double> p;
   p.mu = 0;
-  p.damping_normal = 0.3;
+  p.zeta_n = 0.3;
   const impact::Result r = impact::run<DampedContact>(p);
   const double v = 2 * impact::speed, kinetic_after = r.effective_mass * std::pow(r.restitution * v, 2) / 2;
   const double bound = 2 * p.kn * (v * r.dt) * (v * r.dt) / 8;  // as for the elastic impact

@@ -20,11 +20,6 @@ else()
   message(STATUS "tests/lammps: no examples/biaxial target, the lammps_biaxial tests left out")
 endif()
 
-# A strength the pair style does not know is refused, with the forms it knows.
-add_test(NAME lammps_pair_bad_strength COMMAND ${lmp} -in ${CMAKE_CURRENT_SOURCE_DIR}/bad_strength.lmp -log none)
-set_tests_properties(lammps_pair_bad_strength PROPERTIES LABELS lammps PASS_REGULAR_EXPRESSION
-                     "strength eq12[|]eq12/cancelled[|]eq12/held v_strain, not eq12/bogus")
-
 # Bad arguments and settings, each refused with its message (in.refused.lmp with refused/CASE.lmp): name, case,
 # units, what the message must say.
 foreach(refusal
@@ -34,7 +29,14 @@ foreach(refusal
         "partners;partners;si;partners must be at least 1"
         "history_words;history_words;si;Expected integer parameter instead of 'abc'"
         "history_usage;history_usage;si;fix ID group microcontact/history WORDS PARTNERS"
-        "unbonded_install;unbonded_install;si;bond install: the law of pair_style microcontact .* has no bonded part")
+        "unbonded_install;unbonded_install;si;bond install: the law of pair_style microcontact .* has no bonded part"
+        "rnb_form;rnb_form;si;rnb 'bogus' is not a form of Eq. 12: printed[|]cancelled[|]held"
+        "rnb_negative;rnb_negative;si;invalid parameter 'rnb' = -5: must be finite and >= 0"
+        "rnb_twice;rnb_twice;si;keyword rnb is given twice"
+        "rnb_variable_negative;rnb_variable_negative;si;rnb v_R_nb: invalid parameter 'rnb' = -1: must be finite and >= 0"
+        "mu_negative;mu_negative;si;invalid parameter 'mu' = -0.1: must be finite and >= 0"
+        "unread_zeta;unread_zeta;si;parameter 'zeta_n' is not read by the law .*damping=none [(]it is read by damping=viscous[)]"
+        "unread_rtb;unread_rtb;si;parameter 'rtb' is not read by the law .*tangential=coulomb.* [(]it is read by tangential=bonded[)]")
   list(GET refusal 0 name)
   list(GET refusal 1 case)
   list(GET refusal 2 units)

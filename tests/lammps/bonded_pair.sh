@@ -23,7 +23,7 @@ for mode in tension shear rolling; do
 done
 # R_nb from an equal-style variable: half of Eq. 12's, so the bond breaks in tension within 1000 steps.
 echo "== tension, 1000 steps, R_nb 5000 N from a variable"
-"$lmp" -in "$here/in.bonded_pair.lmp" -var mode tension -var steps 1000 -var strength 5000 -var dump lammps.dump \
+"$lmp" -in "$here/in.bonded_pair.lmp" -var mode tension -var steps 1000 -var rnb 5000 -var dump lammps.dump \
   -log lammps.log -screen none
 "$reference" tension 1000 library.dump library.log 5000
 python3 "$here/compare_energy.py" library.log lammps.log 1e-9

@@ -14,9 +14,11 @@ add_executable(microcontact_law_tests
   test_kinematics.cpp
   test_time_step.cpp
   test_parts.cpp
+  test_parameters.cpp
   test_properties.cpp
 )
 target_link_libraries(microcontact_law_tests PRIVATE microcontact::microcontact microcontact_strict Catch2::Catch2WithMain)
+target_compile_definitions(microcontact_law_tests PRIVATE MICROCONTACT_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs")
 catch_discover_tests(microcontact_law_tests PROPERTIES FAIL_REGULAR_EXPRESSION "No tests ran")
 
 # The -ffast-math pitfall (docs/laws/bond_strength.md): its own executable, since one program must
@@ -56,7 +58,8 @@ set_tests_properties("Check mode: -ffast-math with MICROCONTACT_CHECK warns at c
 # member out of a part and must stop with the message that names it; without any left out it compiles.
 foreach(case "LIMIT;missing 'T limit\\(const Coupling<T>&\\) const'"
              "COMPLIANCE;normal part contract: missing 'T compliance\\(const State&, const Coupling<T>&\\) const'"
-             "MIRROR;missing 'static void mirror\\(State&\\)'")
+             "MIRROR;missing 'static void mirror\\(State&\\)'"
+             "READS;missing 'static constexpr ParameterSet reads'")
   list(GET case 0 member)
   list(GET case 1 message)
   string(TOLOWER "${member}" name)
@@ -65,6 +68,11 @@ foreach(case "LIMIT;missing 'T limit\\(const Coupling<T>&\\) const'"
                    ${CMAKE_CURRENT_SOURCE_DIR}/contract_violation.cpp)
   set_tests_properties("Parts: the contract names a missing ${name}" PROPERTIES PASS_REGULAR_EXPRESSION "${message}")
 endforeach()
+# parts.md gives the contract's signatures word for word (check_parts_page.py).
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME "Parts: parts.md gives every signature of the contract"
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/check_parts_page.py
+                 ${PROJECT_SOURCE_DIR}/include/microcontact/part_contract.hpp ${PROJECT_SOURCE_DIR}/docs/laws/parts.md)
 add_test(NAME "Parts: the contract accepts the complete parts"
          COMMAND ${CMAKE_CXX_COMPILER} -std=c++17 -fsyntax-only -Wall -Wextra -Werror -I${PROJECT_SOURCE_DIR}/include
                  ${CMAKE_CURRENT_SOURCE_DIR}/contract_violation.cpp)

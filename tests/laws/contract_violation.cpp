@@ -15,12 +15,16 @@ struct SlipperyTangential : CoulombTangential<T> {
 #endif
 };
 
-/// LinearNormal less `compliance` when LEAVE_OUT_COMPLIANCE is defined.
+/// LinearNormal less `compliance` when LEAVE_OUT_COMPLIANCE is defined, and with `reads` that is no
+/// ParameterSet when LEAVE_OUT_READS is.
 template <class T>
 struct StiffNormal : LinearNormal<T> {
   using LinearNormal<T>::LinearNormal;
 #ifdef LEAVE_OUT_COMPLIANCE
   void compliance() = delete;
+#endif
+#ifdef LEAVE_OUT_READS
+  static constexpr int reads = 0;
 #endif
 };
 

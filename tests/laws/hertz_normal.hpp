@@ -16,15 +16,14 @@ class HertzNormal {
   static constexpr bool present = true;
   static constexpr bool bonded = false;
   static constexpr const char* name = "hertz";
+  static constexpr microcontact::ParameterSet reads{microcontact::Parameter::kn};  // checked by the law: > 0
   struct State {
     T fn = T(0);       ///< normal force, N
     T overlap = T(0);  ///< u_n of the last step, m
   };
 
   /// K_h is Parameters::kn read as N/m^(3/2).
-  explicit HertzNormal(const microcontact::Parameters<T>& p) : kh_(p.kn) {
-    microcontact::detail::require_positive("kn", p.kn);
-  }
+  explicit HertzNormal(const microcontact::Parameters<T>& p) : kh_(p.kn) {}
 
   T trial(State& s, const microcontact::Increment<T>& in, const microcontact::Coupling<T>&, T& damage) const noexcept {
     damage = T(0);

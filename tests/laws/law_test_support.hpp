@@ -18,13 +18,13 @@ using namespace microcontact;
 
 /// What a part sees of the others (Coupling) for a linear normal spring of stiffness kn at force fn.
 template <class T>
-Coupling<T> coupling(T fn, T bond_strength, T kn = T(6.2e8), bool bonded = true) {
+Coupling<T> coupling(T fn, T rnb, T kn = T(6.2e8), bool bonded = true) {
   Coupling<T> c;
   c.fn = fn;
   c.fn_compressive = std::max(fn, T(0));
   c.kn = kn;
   c.kn_inverse = T(1) / kn;
-  c.bond_strength = bond_strength;
+  c.rnb = rnb;
   c.bonded = bonded;
   return c;
 }
@@ -97,17 +97,28 @@ struct DrivenContact {
 template <class... Tuples>
 using tuple_cat_t = decltype(std::tuple_cat(std::declval<Tuples>()...));
 
-/// Every composition of the parts: 2 normal x 3 tangential x 4 rolling x 2 damping = 48 laws.
-template <class T, template <class> class N, template <class> class S, template <class> class R>
-using WithDamping = std::tuple<ContactLaw<T, N, S, R, NoDamping>, ContactLaw<T, N, S, R, ViscousDamping>>;
-template <class T, template <class> class N, template <class> class S>
-using WithRolling = tuple_cat_t<WithDamping<T, N, S, NoRolling>, WithDamping<T, N, S, PlasticRolling>,
-                                WithDamping<T, N, S, SimplifiedRolling>, WithDamping<T, N, S, NonlinearRolling>>;
-template <class T, template <class> class N>
-using WithTangential = tuple_cat_t<WithRolling<T, N, NoTangential>, WithRolling<T, N, CoulombTangential>,
-                                   WithRolling<T, N, BondedTangential>>;
+/// Every composition of the bundled parts, from the lists of part_list.hpp: 2 normal x 3 tangential x
+/// 4 rolling x 2 damping = 48 laws today; a part added to a list is tested here without another edit.
+template <template <class> class... P>
+struct Parts {};
+template <class T, class Normal, class Tangential, class Rolling, class Damping>
+struct Compose;
+template <class T, template <class> class... N, template <class> class... S, template <class> class... R,
+          template <class> class... D>
+struct Compose<T, Parts<N...>, Parts<S...>, Parts<R...>, Parts<D...>> {
+  template <template <class> class Ni, template <class> class Si, template <class> class Ri>
+  using with_damping = std::tuple<ContactLaw<T, Ni, Si, Ri, D>...>;
+  template <template <class> class Ni, template <class> class Si>
+  using with_rolling = tuple_cat_t<with_damping<Ni, Si, R>...>;
+  template <template <class> class Ni>
+  using with_tangential = tuple_cat_t<with_rolling<Ni, S>...>;
+  using type = tuple_cat_t<with_tangential<N>...>;
+};
 template <class T>
-using AllCompositions = tuple_cat_t<WithTangential<T, LinearNormal>, WithTangential<T, BondedNormal>>;
+using AllCompositions = typename Compose<T, NormalParts::apply<Parts>, TangentialParts::apply<Parts>,
+                                         RollingParts::apply<Parts>, DampingParts::apply<Parts>>::type;
+static_assert(std::tuple_size_v<AllCompositions<double>> ==
+              NormalParts::size * TangentialParts::size * RollingParts::size * DampingParts::size);
 
 /// Scales of the default parameters (Table 3): the displacement at which a spring carries
 /// 10 kN, and theta_0 of Eq. 9 at F_n = 0.

@@ -29,7 +29,7 @@ bool within_clamp(double r) { return std::isfinite(r) && r >= 0.0 && r <= 2 * 10
 }  // namespace
 
 TEST_CASE("Eq. 12: raw() reproduces the hand-evaluated table of docs/paper.md section 3 to the printed digits",
-          "[eq12][bond_strength]") {
+          "[eq12][rnb]") {
   // strain, R_nb (N) as printed, half a unit of the last printed digit
   const struct {
     double strain, value, half_digit;
@@ -45,7 +45,7 @@ TEST_CASE("Eq. 12: raw() reproduces the hand-evaluated table of docs/paper.md se
 }
 
 TEST_CASE("Eq. 12: raw() is negative on (0.06604, 0.06650) and (0.12413, 0.12415), positive just outside",
-          "[eq12][bond_strength][poles]") {
+          "[eq12][rnb][poles]") {
   for (double e : {0.06605, 0.0662, 0.0664, 0.06649, 0.12413, 0.12414, 0.124145}) {
     CAPTURE(e);
     CHECK(eq12.raw(e) < 0);
@@ -58,7 +58,7 @@ TEST_CASE("Eq. 12: raw() is negative on (0.06604, 0.06650) and (0.12413, 0.12415
 }
 
 TEST_CASE("Eq. 12: huge next to the poles near 0.06650 and 0.12413, the law gets a finite value in [floor, ceiling]",
-          "[eq12][bond_strength][poles]") {
+          "[eq12][rnb][poles]") {
   for (const auto& bracket : {pole(0.06649, 0.06651), pole(0.12412, 0.124135)}) {
     const double p = bracket.first;
     CAPTURE(p);
@@ -77,18 +77,18 @@ TEST_CASE("Eq. 12: huge next to the poles near 0.06650 and 0.12413, the law gets
   CHECK(eq12(pole(0.06649, 0.06651).first) == 0.0);           // -huge -> the floor
 }
 
-TEST_CASE("Eq. 12: a fit for 0 <= eps <= 0.15 only, |eps| beyond is held at 0.15", "[eq12][bond_strength]") {
+TEST_CASE("Eq. 12: a fit for 0 <= eps <= 0.15 only, |eps| beyond is held at 0.15", "[eq12][rnb]") {
   for (double e : {0.1500001, 0.2, 0.25, 0.3, 1.0, -0.4, 1e300}) CHECK(eq12(e) == eq12.raw(0.15));
   CHECK(eq12.raw(0.25) < 0);  // the third pole lies between 0.2 and 0.3: what the hold avoids
   CHECK(eq12(std::nan("")) == 0.0);
 }
 
 TEST_CASE("Eq. 12: dense sweep of [0, 0.15], every value handed to a law is finite and in [floor, ceiling]",
-          "[eq12][bond_strength][poles]") {
+          "[eq12][rnb][poles]") {
   for (int k = 0; k <= 150000; ++k) CHECK(within_clamp(eq12(0.15 * k / 150000)));
 }
 
-TEST_CASE("Eq. 12: user coefficients, floor and ceiling", "[eq12][bond_strength]") {
+TEST_CASE("Eq. 12: user coefficients, floor and ceiling", "[eq12][rnb]") {
   Eq12Strength<double>::Coefficients c;
   c.numerator = {2.0, 1.0, 0.0};  // R = (2 + eps^2) / 4
   c.denominator = {4.0, 0.0, 0.0, 0.0};
@@ -104,7 +104,7 @@ TEST_CASE("Eq. 12: user coefficients, floor and ceiling", "[eq12][bond_strength]
   CHECK(limited(0.1) == limited.raw(0.05));
 }
 
-TEST_CASE("Bond strength: ConstantStrength and CallableStrength with the same clamping", "[bond_strength]") {
+TEST_CASE("Bond strength: ConstantStrength and CallableStrength with the same clamping", "[rnb]") {
   CHECK(ConstantStrength<double>(1e4)(0.3) == 1e4);
   CHECK(ConstantStrength<double>(0)() == 0.0);
   const auto s = make_strength([](double x) { return 100 * x; }, 1.0, 50.0);
@@ -118,13 +118,13 @@ TEST_CASE("Bond strength: ConstantStrength and CallableStrength with the same cl
 }
 
 TEST_CASE("Eq. 12 drives a bonded contact: R_nb evaluated once a step, a tension break where it drops below -F_n",
-          "[eq12][eq1][bond_strength]") {
+          "[eq12][eq1][rnb]") {
   law_test::DrivenContact<BondedContactd> c;
   const double tension = -5000 / 6.2e8;  // F_n = -5 kN: below R_nb(eps) until eps nears the first pole
   double strain = 0;
   for (int k = 0; k <= 700 && c.law.bonded(c.state); ++k) {
     strain = k * 1e-4;
-    c.step.bond_strength = eq12(strain);
+    c.step.rnb = eq12(strain);
     c.move_to({tension, 0, 0});
   }
   CHECK(c.law.failure(c.state) == Failure::tension);
@@ -133,7 +133,7 @@ TEST_CASE("Eq. 12 drives a bonded contact: R_nb evaluated once a step, a tension
 }
 
 TEST_CASE("Eq. 12 cancelled: y3 is a root of the printed denominator, beyond the fit's range",
-          "[eq12][bond_strength][cancelled]") {
+          "[eq12][rnb][cancelled]") {
   const auto c = Eq12Strength<double>::cancelled_coefficients();
   const double y3 = -1 / c.denominator[1];  // the cancelled denominator is 1 - x / y3, x = eps^2
   const auto& b = Eq12Strength<double>::Coefficients{}.denominator;
@@ -148,7 +148,7 @@ TEST_CASE("Eq. 12 cancelled: y3 is a root of the printed denominator, beyond the
 }
 
 TEST_CASE("Eq. 12 cancelled: no sign change and no pole on [0, 0.15], monotone, in [floor, ceiling]",
-          "[eq12][bond_strength][cancelled]") {
+          "[eq12][rnb][cancelled]") {
   const auto cancelled = Eq12Strength<double>::cancelled();
   double previous = cancelled.raw(0.0);
   for (int k = 1; k <= 15000; ++k) {
@@ -164,7 +164,7 @@ TEST_CASE("Eq. 12 cancelled: no sign change and no pole on [0, 0.15], monotone, 
 }
 
 TEST_CASE("Eq. 12 cancelled: within 5 % of the printed form at the table strains away from the poles",
-          "[eq12][bond_strength][cancelled]") {
+          "[eq12][rnb][cancelled]") {
   const auto cancelled = Eq12Strength<double>::cancelled();
   for (double e : {0.0, 0.02, 0.05, 0.08, 0.10, 0.13, 0.15}) {  // 0.064-0.068, 0.12: within 0.005 of a pole
     CAPTURE(e);
@@ -173,7 +173,7 @@ TEST_CASE("Eq. 12 cancelled: within 5 % of the printed form at the table strains
 }
 
 TEST_CASE("Eq. 12 held: two windows, each around one pole of the printed form, edged at the departure",
-          "[eq12][bond_strength][held]") {
+          "[eq12][rnb][held]") {
   const HeldEq12Strength<double> held;
   const auto cancelled = Eq12Strength<double>::cancelled();
   REQUIRE(held.windows().size() == 2);
@@ -196,7 +196,7 @@ TEST_CASE("Eq. 12 held: two windows, each around one pole of the printed form, e
 }
 
 TEST_CASE("Eq. 12 held: R_nb(0) inside the windows, the printed form (clamped) outside, |eps| held at 0.15",
-          "[eq12][bond_strength][held]") {
+          "[eq12][rnb][held]") {
   const HeldEq12Strength<double> held;
   for (int k = 0; k <= 3000; ++k) {
     const double e = 0.16 * k / 3000;

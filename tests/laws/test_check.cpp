@@ -114,7 +114,7 @@ TEST_CASE("Check mode: a negative bond strength or time step is caught, and a va
   Increment<double> in;
   in.overlap = 1e-6;
   in.effective_mass = 1e-3;
-  CHECK_THAT(in_child([&] { law.update(s, in, StepContext<double>{1e-7, -1.0}); }).err, Contains("bond_strength = -1"));
+  CHECK_THAT(in_child([&] { law.update(s, in, StepContext<double>{1e-7, -1.0}); }).err, Contains("rnb = -1"));
   CHECK_THAT(in_child([&] { law.update(s, in, StepContext<double>{-1e-7, 1e4}); }).err, Contains("dt = -1e-07"));
   const Outcome valid = in_child([&] { law.update(s, in, StepContext<double>{1e-7, 1e4}); });
   CHECK_FALSE(valid.aborted);

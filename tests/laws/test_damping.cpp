@@ -16,8 +16,8 @@ using DampedBonded = ContactLaw<double, BondedNormal, BondedTangential, Simplifi
 
 Parameters<double> ratios(double normal, double shear) {
   Parameters<double> p;
-  p.damping_normal = normal;
-  p.damping_shear = shear;
+  p.zeta_n = normal;
+  p.zeta_s = shear;
   return p;
 }
 

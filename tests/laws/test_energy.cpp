@@ -18,8 +18,8 @@ constexpr int paths = 300;
 
 Parameters<double> damped() {
   Parameters<double> p;
-  p.damping_normal = 0.2;
-  p.damping_shear = 0.2;
+  p.zeta_n = 0.2;
+  p.zeta_s = 0.2;
   return p;
 }
 
@@ -34,12 +34,12 @@ double rounding(const C& c, int steps) {
 TEMPLATE_LIST_TEST_CASE("Energy identity: exact to rounding on random paths with constant F_n and no break",
                         "[energy][random]", law_test::AllCompositions<double>) {
   Parameters<double> p = damped();
-  p.shear_strength = 1e9;
+  p.rtb = 1e9;
   p.residual = 1e-6;
   std::mt19937_64 rng(1);
   for (int n = 0; n < paths; ++n) {
     DrivenContact<TestType> c(p);
-    c.step.bond_strength = 2e4;  // Eq. 9 softens on these paths, Eq. 11 does not break
+    c.step.rnb = 2e4;  // Eq. 9 softens on these paths, Eq. 11 does not break
     const auto path = law_test::random_path<double>(rng, 3, 100, 1e-5);
     for (const auto& point : path) c.move_to(point);
     REQUIRE(c.law.failure(c.state) == Failure::none);

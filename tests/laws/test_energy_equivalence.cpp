@@ -17,7 +17,7 @@ constexpr double m0b = strength * width / 6;             // Eq. 7
 
 TEST_CASE("Eq. 10: the simplified law releases 1.5 M_0^b theta_0^b at its break (F_n = 0)", "[rolling][eq10][eq11]") {
   DrivenContact<BondedContactd> c;
-  c.step.bond_strength = strength;
+  c.step.rnb = strength;
   const double theta_break = std::sqrt(3.0) * theta0b;  // theta' of Eq. 10
   c.move_linearly({0, 0, theta_break * (1 - 1e-9)}, 1000);
   REQUIRE(c.law.bonded(c.state));
@@ -35,7 +35,7 @@ TEST_CASE(
   Parameters<double> p;
   p.residual = residual;
   DrivenContact<BondedNonlinearContactd> c(p);
-  c.step.bond_strength = strength;
+  c.step.rnb = strength;
   c.move_linearly({0, 0, theta0b}, 1000);
   const double ratio = 1.001;  // geometric steps on the softening branch
   while (c.law.bonded(c.state) && c.at.rotation < 2 / std::sqrt(residual) * theta0b)
@@ -63,7 +63,7 @@ TEST_CASE("Eq. 10 with the default residual: Eqs. 9 and 11 release the same bond
   const auto bond_energy = [](auto law_tag) {
     using Law = decltype(law_tag);
     DrivenContact<Law> c;
-    c.step.bond_strength = strength;
+    c.step.rnb = strength;
     c.move_linearly({0, 0, theta0b}, 1000);
     while (c.law.bonded(c.state)) c.move_to({0, 0, c.at.rotation * 1.001});
     return c.ledger.bond[int(Failure::rolling)];

@@ -17,7 +17,7 @@ bool finite_bits(double x) {
 }  // namespace
 
 TEST_CASE("Eq. 12 under -ffast-math: finite strains give finite strengths in [floor, ceiling], poles included",
-          "[eq12][bond_strength][fast_math]") {
+          "[eq12][rnb][fast_math]") {
   const microcontact::Eq12Strength<double> eq12;
   int outside = 0;
   for (int k = 0; k <= 300000; ++k) {

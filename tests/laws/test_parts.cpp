@@ -21,8 +21,8 @@ constexpr double width = 4e-4;  // B, m
 Parameters<double> hertz_parameters() {
   Parameters<double> p;
   p.kn = kh;
-  p.damping_normal = 0.2;
-  p.damping_shear = 0.1;
+  p.zeta_n = 0.2;
+  p.zeta_s = 0.1;
   return p;
 }
 
@@ -90,7 +90,7 @@ TEST_CASE("Parts: Eq. 9's theta_0 follows the Hertz stiffness", "[parts][eq9]") 
   Parameters<double> p = hertz_parameters();
   p.residual = 1e-6;
   law_test::DrivenContact<Law> c(p);
-  c.step.bond_strength = strength;
+  c.step.rnb = strength;
   c.move_to({overlap, 0, 0});
   c.move_linearly({overlap, 0, 0.5 * theta0}, 10);
   CHECK_THAT(c.last.m, WithinRel(kn * width * width / 12 * 0.5 * theta0, 1e-12));

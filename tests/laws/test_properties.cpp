@@ -14,7 +14,7 @@ using namespace microcontact;
 using law_test::DrivenContact;
 
 namespace {
-constexpr double mu = 0.3, width = 4e-4, bond_strength = 1e4, shear_strength = 1e4;
+constexpr double mu = 0.3, width = 4e-4, rnb = 1e4, rtb = 1e4;
 constexpr int paths = 100;
 
 std::array<double, 8> tallies(const EnergyLedger<double>& l) {
@@ -27,13 +27,13 @@ TEMPLATE_LIST_TEST_CASE("Properties: limits, non-negative dissipation and no re-
   using Law = TestType;
   constexpr bool simplified = std::is_same_v<typename Law::RollingPart, SimplifiedRolling<double>>;
   Parameters<double> p;
-  p.damping_normal = p.damping_shear = 0.2;
+  p.zeta_n = p.zeta_s = 0.2;
   p.residual = 0.25;  // Eq. 9 breaks inside these paths too
   std::mt19937_64 rng(10);
   int broken = 0;
   for (int n = 0; n < paths; ++n) {
     DrivenContact<Law> c(p);
-    c.step.bond_strength = bond_strength;
+    c.step.rnb = rnb;
     bool was_bonded = Law::bonded(c.state);
     for (const auto& point : law_test::random_path<double>(rng, 5, 60)) {
       const auto before = tallies(c.ledger);
@@ -49,19 +49,19 @@ TEMPLATE_LIST_TEST_CASE("Properties: limits, non-negative dissipation and no re-
         REQUIRE(fn >= 0.0);    // the divider
         REQUIRE(r.fn >= 0.0);  // damping_no_tension: the dashpot does not pull either
       } else {
-        REQUIRE(-fn <= bond_strength);  // Eq. 1
+        REQUIRE(-fn <= rnb);  // Eq. 1
       }
       if (!Law::TangentialPart::present) REQUIRE((fs == 0.0 && r.fs == 0.0));
       if (Law::TangentialPart::present && !(bonded && Law::TangentialPart::bonded)) {
         REQUIRE(std::abs(fs) <= mu * std::max(fn, 0.0));    // Coulomb: a clamp, exact
         REQUIRE(std::abs(r.fs) <= mu * std::max(fn, 0.0));  // the dashpot within it too
       }
-      if (Law::TangentialPart::bonded && bonded) REQUIRE(std::abs(fs) <= shear_strength);  // Eq. 2
+      if (Law::TangentialPart::bonded && bonded) REQUIRE(std::abs(fs) <= rtb);  // Eq. 2
       if (!Law::RollingPart::present) REQUIRE(m == 0.0);
       if (Law::RollingPart::present && !(bonded && Law::RollingPart::bonded))
         REQUIRE(std::abs(m) <= width / 6 * std::max(fn, 0.0) * (1 + 1e-15));  // Eq. 8, to rounding of B/6
       if (simplified && bonded)
-        REQUIRE(std::abs(m) <= (std::sqrt(3.0) * bond_strength + fn) * width / 6 * (1 + 1e-12));  // Eq. 11
+        REQUIRE(std::abs(m) <= (std::sqrt(3.0) * rnb + fn) * width / 6 * (1 + 1e-12));  // Eq. 11
     }
     if (Law::failure(c.state) != Failure::none) {
       ++broken;

@@ -34,7 +34,7 @@ Parameters<double> small_residual() {
 
 DrivenContact<BondedNonlinearContactd> contact(const Parameters<double>& p = small_residual()) {
   DrivenContact<BondedNonlinearContactd> c(p);
-  c.step.bond_strength = strength;
+  c.step.rnb = strength;
   return c;
 }
 }  // namespace

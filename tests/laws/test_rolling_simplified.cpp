@@ -23,7 +23,7 @@ TEST_CASE(
       const double fn = kn * overlap;
       const double theta_break = 2 * (sqrt3 * strength + fn) / (kn * width);  // Eq. 11
       DrivenContact<BondedContactd> c;
-      c.step.bond_strength = strength;
+      c.step.rnb = strength;
       c.move_linearly({overlap, 0, sign * theta_break * (1 - 1e-9)}, 200);
       CHECK(c.law.bonded(c.state));
       CHECK_THAT(c.last.m, WithinRel(kr * c.at.rotation, 1e-12));

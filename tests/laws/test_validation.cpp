@@ -63,7 +63,7 @@ TEST_CASE("Validation: stiffnesses negative, zero or non-finite", "[validation][
 TEST_CASE("Validation: friction mu < 0 or non-finite, R_tb < 0", "[validation][eq2]") {
   for (double v : {-0.1, infinity, not_a_number}) {
     expect_invalid_law<FrictionalContactd>(&Parameters<double>::mu, v, "mu", "finite and >= 0");
-    expect_invalid_law<BondedContactd>(&Parameters<double>::shear_strength, v, "shear_strength", "finite and >= 0");
+    expect_invalid_law<BondedContactd>(&Parameters<double>::rtb, v, "rtb", "finite and >= 0");
   }
   Parameters<double> p;
   p.mu = 0;
@@ -91,8 +91,8 @@ TEST_CASE("Validation: the Eq. 9 residual outside (0, 1)", "[validation][eq9]") 
 
 TEST_CASE("Validation: negative or non-finite damping ratios", "[validation][damping]") {
   for (double v : {-0.1, infinity, not_a_number}) {
-    expect_invalid_law<DampedLaw>(&Parameters<double>::damping_normal, v, "damping_normal", "finite and >= 0");
-    expect_invalid_law<DampedLaw>(&Parameters<double>::damping_shear, v, "damping_shear", "finite and >= 0");
+    expect_invalid_law<DampedLaw>(&Parameters<double>::zeta_n, v, "zeta_n", "finite and >= 0");
+    expect_invalid_law<DampedLaw>(&Parameters<double>::zeta_s, v, "zeta_s", "finite and >= 0");
   }
 }
 
@@ -117,7 +117,7 @@ TEST_CASE("Validation: Eq. 12 and callable strength floor, ceiling, coefficients
   expect_invalid([&] { Eq12{c}; }, "Eq. 12 denominator coefficient", -infinity, "finite");
   expect_invalid([&] { Eq12({}, 0.0, -1.0, 0.0); }, "strain_limit", 0.0, "finite and > 0");
   for (double v : {-1.0, infinity, not_a_number})
-    expect_invalid([&] { ConstantStrength<double>{v}; }, "bond_strength", v, "finite and >= 0");
+    expect_invalid([&] { ConstantStrength<double>{v}; }, "rnb", v, "finite and >= 0");
 }
 
 TEST_CASE("Validation: critical_time_step stiffnesses and bodies", "[validation][time_step]") {
@@ -143,8 +143,8 @@ TEST_CASE("Validation: a derived stiffness or product that over- or underflows n
   // 1 / K = inf for a subnormal stiffness.
   expect_invalid_law<FrictionalContactd>(&Parameters<double>::kn, 1e-309, "kn", "1 / K_n is finite and > 0");
   expect_invalid_law<FrictionalContactd>(&Parameters<double>::ks, 1e-309, "ks", "1 / K_s is finite and > 0");
-  expect_invalid_law<DampedLaw>(&Parameters<double>::damping_normal, 1e308, "damping_normal", "2 zeta is finite");
-  expect_invalid_law<DampedLaw>(&Parameters<double>::damping_shear, 1e308, "damping_shear", "2 zeta is finite");
+  expect_invalid_law<DampedLaw>(&Parameters<double>::zeta_n, 1e308, "zeta_n", "2 zeta is finite");
+  expect_invalid_law<DampedLaw>(&Parameters<double>::zeta_s, 1e308, "zeta_s", "2 zeta is finite");
   // In float the same checks run in float: B^2 = 1e-40 is subnormal there.
   Parameters<float> pf;
   pf.width = 1e-20f;

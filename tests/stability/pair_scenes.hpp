@@ -45,14 +45,14 @@ struct BondedPair {
   Mode mode = Mode::all;
   T speed = T(0.01);  ///< scale of the initial velocities, m/s (small: the bond stays elastic)
   /// Strengths far above any force of the scene, so that the pair stays linear elastic.
-  T bond_strength = T(1e30);
+  T rnb = T(1e30);
 
   using Law = microcontact::BondedContact<T>;
   using Disk = microcontact::Disk<T>;
 
   Law law() const {
     microcontact::Parameters<T> p = params;
-    p.shear_strength = bond_strength;
+    p.rtb = rnb;
     return Law(p);
   }
   T mass(T r) const noexcept { return density * T(3.14159265358979323846) * r * r; }
@@ -93,7 +93,7 @@ struct BondedPair {
   PairStepper<Law> stepper(T dt) const {
     Disk a, b;
     disks(a, b);
-    return PairStepper<Law>(law(), a, b, dt, bond_strength, true);
+    return PairStepper<Law>(law(), a, b, dt, rnb, true);
   }
 
   /// The library's helper for this pair, s.
@@ -246,7 +246,7 @@ struct Impact {
     microcontact::Parameters<T> p;
     p.kn = kn;
     p.ks = kn;
-    p.damping_normal = zeta;
+    p.zeta_n = zeta;
     p.damping_no_tension = false;
     return Law(p);
   }

@@ -21,8 +21,8 @@ class PairStepper {
 
   /// `bonded`: install the bond in the configuration given (zero force at the current overlap
   /// only if it is zero: the normal force is K_n times the total overlap, Eq. 1).
-  PairStepper(const Law& law, const Disk& a, const Disk& b, T dt, T bond_strength, bool bonded)
-      : law_(law), a_(a), b_(b), step_{dt, bond_strength} {
+  PairStepper(const Law& law, const Disk& a, const Disk& b, T dt, T rnb, bool bonded)
+      : law_(law), a_(a), b_(b), step_{dt, rnb} {
     if (bonded) law_.install_bond(state_);
     evaluate(T(0));
   }

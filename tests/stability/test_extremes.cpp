@@ -25,17 +25,16 @@ std::array<double, 7> tallies(const EnergyLedger<double>& l) {
 /// Drives `law` along a random path built for its own scales, with occasional rotations of
 /// 1e3 theta_0 and huge compressions followed by near-zero overlaps, and checks the invariants.
 template <class Law>
-void check_random_path(const Law& law, const Parameters<double>& p, double bond_strength, std::uint64_t seed,
-                       int steps) {
+void check_random_path(const Law& law, const Parameters<double>& p, double rnb, std::uint64_t seed, int steps) {
   std::mt19937_64 rng(seed);
   std::normal_distribution<double> normal(0.0, 1.0);
   std::uniform_real_distribution<double> uniform(0.0, 1.0);
-  const double force = bond_strength + p.shear_strength + 1e4;  // N: the scale of the path's forces
+  const double force = rnb + p.rtb + 1e4;  // N: the scale of the path's forces
   const double un_scale = force / p.kn, us_scale = force / p.ks, theta0 = 2.0 * force / (p.kn * p.width);
   typename Law::State s{};
   law.install_bond(s);
   EnergyLedger<double> ledger;
-  StepContext<double> step{1e-7, bond_strength};
+  StepContext<double> step{1e-7, rnb};
   Increment<double> in;
   in.effective_mass = 1e-3;
   bool was_bonded = Law::bonded(s);
@@ -58,7 +57,7 @@ void check_random_path(const Law& law, const Parameters<double>& p, double bond_
     const auto after = tallies(ledger);
 
     INFO("seed " << seed << ", step " << n << ", kn " << p.kn << ", ks " << p.ks << ", B " << p.width << ", mu " << p.mu
-                 << ", R_nb " << bond_strength << ", R_tb " << p.shear_strength);
+                 << ", R_nb " << rnb << ", R_tb " << p.rtb);
     const double fn = law.normal_force(s), fs = law.shear_force(s), m = law.moment(s);
     REQUIRE(std::isfinite(fn));
     REQUIRE(std::isfinite(fs));
@@ -80,11 +79,11 @@ void check_random_path(const Law& law, const Parameters<double>& p, double bond_
       REQUIRE(std::abs(m) <= p.width * fn / 6.0 * (1 + 1e-15));  // Eq. 8 limit, to rounding of B/6
       if (p.damping_no_tension) REQUIRE(r.fn >= 0.0);            // the dashpot does not pull either
     } else {
-      REQUIRE(-fn <= bond_strength);              // Eq. 1
-      REQUIRE(std::abs(fs) <= p.shear_strength);  // Eq. 2
+      REQUIRE(-fn <= rnb);             // Eq. 1
+      REQUIRE(std::abs(fs) <= p.rtb);  // Eq. 2
       if constexpr (std::is_same_v<typename Law::RollingPart, SimplifiedRolling<double>>) {
-        const double limit = (std::sqrt(3.0) * bond_strength + fn) * p.width / 6.0;  // Eq. 11
-        REQUIRE(std::abs(m) <= limit + 1e-12 * (std::sqrt(3.0) * bond_strength + std::abs(fn)) * p.width);
+        const double limit = (std::sqrt(3.0) * rnb + fn) * p.width / 6.0;  // Eq. 11
+        REQUIRE(std::abs(m) <= limit + 1e-12 * (std::sqrt(3.0) * rnb + std::abs(fn)) * p.width);
       }
     }
   }
@@ -97,16 +96,16 @@ void check_extremes_grid(const std::vector<double>& strengths, int steps) {
     for (double stiffness_ratio : {0.1, 1.0, 10.0})
       for (double width : {1e-3 * radius, 2.0 * radius})
         for (double mu : {0.0, 0.3})
-          for (double shear_strength : {0.0, 1e4})
-            for (double bond_strength : strengths) {
+          for (double rtb : {0.0, 1e4})
+            for (double rnb : strengths) {
               Parameters<double> p;
               p.kn = kn;
               p.ks = kn / stiffness_ratio;
               p.width = width;
               p.mu = mu;
-              p.shear_strength = shear_strength;
-              p.damping_normal = p.damping_shear = 0.2;
-              check_random_path(Law(p), p, bond_strength, seed++, steps);
+              p.rtb = rtb;
+              p.zeta_n = p.zeta_s = 0.2;
+              check_random_path(Law(p), p, rnb, seed++, steps);
             }
 }
 

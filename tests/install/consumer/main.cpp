@@ -12,7 +12,7 @@ using Law = mc::BondedContactd;  // the paper's model (Eqs. 1, 2, 11) in double;
 int main() {
   const mc::Parameters<double> parameters;  // Table 3; a bad value throws mc::invalid_parameter here, once
   const Law law(parameters);
-  const mc::Eq12Strength<double> bond_strength;  // R_nb(eps), Eq. 12, clamped to [0, 2 R_nb(0)]
+  const mc::Eq12Strength<double> rnb;  // R_nb(eps), Eq. 12, clamped to [0, 2 R_nb(0)]
 
   // Two disks of radius 1 mm and unit thickness (2650 kg/m^3), overlapping by 1 um.
   mc::Disk<double> a, b;
@@ -33,7 +33,7 @@ int main() {
   // One step of the host: R_nb once for the scene, then per contact: kinematics, update, loads.
   const auto step = [&](double axial_strain) {
     force_a.setZero(), force_b.setZero(), torque_a = torque_b = 0;
-    const mc::StepContext<double> scene{dt, bond_strength(axial_strain)};
+    const mc::StepContext<double> scene{dt, rnb(axial_strain)};
     const mc::ContactGeometry<double> g = mc::disk_disk(a, b, dt);
     const mc::Response<double> r = law.update(history[0], g.increment, scene, ledger);
     const mc::PairLoad<double> load = mc::pair_load(g, r);

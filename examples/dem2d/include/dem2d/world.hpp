@@ -124,8 +124,8 @@ class World {
 
   /// R_nb for the coming steps, N (the host evaluates Eq. 12 at the current strain once per step).
   void set_bond_strength(T value) {
-    microcontact::detail::require_non_negative("bond_strength", value);
-    context_.bond_strength = value;
+    microcontact::require(microcontact::Parameter::rnb, value);
+    context_.rnb = value;
   }
   const microcontact::StepContext<T>& context() const noexcept { return context_; }
 

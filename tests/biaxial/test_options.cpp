@@ -1,0 +1,98 @@
+// The options of examples/biaxial, each declared once (options.hpp): the parser, --help, the fingerprint and
+// summary.json's "parameters" all come from declare_options, and every field of Options has a declaration.
+#include <catch2/catch.hpp>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "fingerprint.hpp"
+#include "options.hpp"
+
+namespace {
+
+using namespace biaxial;
+
+std::vector<Option> declarations() {
+  std::vector<Option> all;
+  const Options o;
+  detail::each_field(o, [&](const Option& option, const auto&) { all.push_back(option); });
+  return all;
+}
+
+Options parse(std::vector<std::string> args) {
+  args.insert(args.begin(), "biaxial");
+  std::vector<const char*> argv;
+  for (const auto& a : args) argv.push_back(a.c_str());
+  return parse_options(int(argv.size()), argv.data());
+}
+
+}  // namespace
+
+TEST_CASE("biaxial options: every field of Options but the command line has one declaration", "[biaxial][options]") {
+  const std::vector<Option> all = declarations();
+  CHECK(all.size() == option_fields);
+  std::set<std::string> names, keys;
+  for (const Option& o : all) {
+    CAPTURE(o.name);
+    CHECK(names.insert(o.name).second);
+    CHECK(keys.insert(o.key()).second);
+    CHECK(o.name.rfind("--", 0) == 0);
+    CHECK(usage_text().find("  " + o.name + " ") != std::string::npos);  // --help has a line for it
+  }
+}
+
+TEST_CASE("biaxial options: the fingerprint holds exactly the options that set the run", "[biaxial][options]") {
+  std::set<std::string> expected;
+  for (const Option& o : declarations())
+    if (o.sets_the_run) expected.insert(o.key());
+  std::set<std::string> listed;
+  std::istringstream lines(fingerprint(Options{}));
+  for (std::string line; std::getline(lines, line);) listed.insert(line.substr(0, line.find(" = ")));
+  CHECK(listed == expected);
+  for (const char* left_out : {"out", "resume", "checkpoint_every", "export_lammps", "help"})
+    CHECK(expected.count(left_out) == 0);
+}
+
+TEST_CASE("biaxial options: each option sets its own field, read back by the fingerprint", "[biaxial][options]") {
+  const auto value_of = [](const Options& o, const std::string& key) {
+    std::istringstream lines(fingerprint(o));
+    for (std::string line; std::getline(lines, line);)
+      if (line.rfind(key + " = ", 0) == 0) return line.substr(key.size() + 3);
+    return std::string("(none)");
+  };
+  const std::vector<std::vector<std::string>> cases{{"--model", "linear", "model", "linear"},
+                                                    {"--eta", "1.5", "eta", "1.5"},
+                                                    {"--mu", "0.5", "mu", "0.5"},
+                                                    {"--rolling", "nonlinear", "rolling", "nonlinear"},
+                                                    {"--particles", "auto", "particles", "0"},
+                                                    {"--seed", "18446744073709551615", "seed", "18446744073709551615"},
+                                                    {"--strain-end", "0.02", "strain_end", "0.02"},
+                                                    {"--scalar", "float", "scalar", "float"},
+                                                    {"--ledger", "off", "ledger", "false"},
+                                                    {"--eq12", "cancelled", "eq12", "cancelled"},
+                                                    {"--width", "1e-4", "width", "0.0001"},
+                                                    {"--damping", "0.7", "damping", "0.7"},
+                                                    {"--confining", "0.5", "confining", "0.5"},
+                                                    {"--floaters", "keep", "floaters", "keep"},
+                                                    {"--confinement-steps", "5000", "confinement_steps", "5000"}};
+  for (const auto& c : cases) {
+    CAPTURE(c[0], c[1]);
+    const Options o = parse({c[0], c[1]});
+    CHECK(value_of(o, c[2]) == c[3]);
+    CHECK(fingerprint_difference(fingerprint(Options{}), fingerprint(o)).find(c[2] + " = ") == 0);
+  }
+}
+
+TEST_CASE("biaxial options: a law's parameter is checked as the library declares it", "[biaxial][options]") {
+  CHECK_THROWS_WITH(parse({"--mu", "-1"}), "option --mu: invalid parameter 'mu' = -1: must be finite and >= 0");
+  CHECK_THROWS_WITH(parse({"--width", "0"}), "option --width: invalid parameter 'width' = 0: must be finite and > 0");
+  CHECK_THROWS_WITH(parse({"--rolling", "none", "--width", "1e-4"}),
+                    "option --width: the contact width B is not read by --rolling none (it is read by --rolling "
+                    "plastic|simplified|nonlinear)");
+  CHECK_THROWS_WITH(parse({"--beta", "2", "--rolling", "none"}), Catch::Contains("option --beta: the contact width B"));
+  CHECK_NOTHROW(parse({"--rolling", "none"}));
+  CHECK_THROWS_WITH(parse({"--eq12", "bogus"}), "option --eq12: 'bogus' must be one of printed|cancelled|held");
+  CHECK_THROWS_WITH(parse({"--ledger", "yes"}), "option --ledger: 'yes' must be one of on|off");
+  CHECK_THROWS_WITH(parse({"-h", "--help"}), Catch::Contains("given twice"));
+}

@@ -1,0 +1,163 @@
+// The parameter table (parameters.hpp): one declaration per parameter, read by the parts that name it in
+// `reads`, checked by the law against its range, and refused by a host when no chosen part reads it.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <set>
+#include <string>
+#include <tuple>
+#include <vector>
+
+#include "law_test_support.hpp"
+
+using namespace microcontact;
+
+TEST_CASE("Parameters: every declaration but R_nb has its field, with its default", "[parameters]") {
+  Parameters<double> p;
+  std::set<std::string> names;
+  for (const auto& d : parameter_table) {
+    CAPTURE(d.name);
+    CHECK(names.insert(d.name).second);
+    CHECK(&declaration(d.id) == &d);  // the table is in the enumeration's order
+    CHECK(find_parameter(d.name) == &d);
+    if (d.id == Parameter::rnb) {
+      CHECK(p.field(d.id) == nullptr);                        // a scene quantity (StepContext::rnb)
+      CHECK(d.default_value == Eq12Strength<double>{}(0.0));  // Eq. 12 at zero strain
+    } else {
+      REQUIRE(p.field(d.id) != nullptr);
+      CHECK(*p.field(d.id) == d.default_value);
+    }
+  }
+  CHECK(find_parameter("shear_strength") == nullptr);
+  // Distinct fields: writing one through field() changes only that one.
+  for (const auto& d : parameter_table) {
+    if (!p.field(d.id)) continue;
+    Parameters<double> q;
+    *q.field(d.id) = 123.0;
+    for (const auto& e : parameter_table)
+      if (q.field(e.id)) CHECK((*q.field(e.id) == 123.0) == (e.id == d.id));
+  }
+}
+
+TEST_CASE("Parameters: require() checks each range at its bounds", "[parameters][validation]") {
+  const double inf = std::numeric_limits<double>::infinity(), nan = std::nan("");
+  CHECK_NOTHROW(require(Parameter::kn, 1e-300));
+  for (const double bad : {0.0, -1.0, inf, nan}) CHECK_THROWS_AS(require(Parameter::kn, bad), invalid_parameter);
+  CHECK_NOTHROW(require(Parameter::mu, 0.0));
+  for (const double bad : {-1e-300, inf, nan}) CHECK_THROWS_AS(require(Parameter::mu, bad), invalid_parameter);
+  CHECK_NOTHROW(require(Parameter::residual, 0.5));
+  for (const double bad : {0.0, 1.0, nan}) CHECK_THROWS_AS(require(Parameter::residual, bad), invalid_parameter);
+  CHECK_THROWS_WITH(require(Parameter::zeta_s, -0.5), "invalid parameter 'zeta_s' = -0.5: must be finite and >= 0");
+}
+
+TEST_CASE("Parameters: a law checks what its parts read, and only that", "[parameters][validation]") {
+  Parameters<double> p;
+  p.width = -1;   // not read without a rolling part
+  p.rtb = -1;     // not read without a bonded tangential part
+  p.zeta_n = -1;  // not read without dashpots
+  CHECK_NOTHROW(FrictionalContact<double>(p));
+  CHECK_THROWS_WITH(BondedContact<double>(p), Catch::Contains("'rtb' = -1"));
+  p.rtb = 1e4;
+  CHECK_THROWS_WITH(BondedContact<double>(p), Catch::Contains("'width' = -1"));
+}
+
+TEST_CASE("Parameters: a law's reads are its parts' and agree with the run-time names", "[parameters][parts]") {
+  std::apply(
+      [](auto... laws) {
+        const auto check = [](auto law) {
+          using Law = decltype(law);
+          const PartNames names{Law::NormalPart::name, Law::TangentialPart::name, Law::RollingPart::name,
+                                Law::DampingPart::name};
+          CAPTURE(names.law());
+          CHECK(names.law() == Law::name());
+          CHECK(names.reads() == Law::reads);
+          CHECK(Law::reads.contains(Parameter::rnb) == (Law::NormalPart::bonded || Law::RollingPart::bonded));
+          for (const auto& d : parameter_table) {
+            if (Law::reads.contains(d.id))
+              CHECK_NOTHROW(require_read(d.id, names));
+            else
+              CHECK_THROWS_AS(require_read(d.id, names), std::invalid_argument);
+          }
+        };
+        (check(laws), ...);
+      },
+      law_test::AllCompositions<double>{});
+}
+
+TEST_CASE("Parameters: a parameter no chosen part reads is refused, naming those that read it", "[parameters]") {
+  PartNames coulomb;
+  coulomb.tangential = "coulomb";
+  CHECK_THROWS_WITH(require_read(Parameter::rtb, coulomb),
+                    "parameter 'rtb' is not read by the law normal=bonded tangential=coulomb rolling=simplified "
+                    "damping=none (it is read by tangential=bonded)");
+  CHECK_THROWS_WITH(require_read(Parameter::zeta_n, PartNames{}), Catch::Contains("(it is read by damping=viscous)"));
+  CHECK_THROWS_WITH(require_read(Parameter::residual, PartNames{}),
+                    Catch::Contains("(it is read by rolling=nonlinear)"));
+  PartNames bogus;
+  bogus.rolling = "sideways";
+  CHECK_THROWS_WITH(require_read(Parameter::kn, bogus), "'sideways' is not one of none|plastic|simplified|nonlinear");
+}
+
+TEST_CASE("Parameters: Eq. 12's forms are named once, and each names its own law", "[parameters][bond_strength]") {
+  for (const auto& [form, name] : eq12_forms) {
+    CHECK(parse_eq12_form(name) == form);
+    CHECK(std::string(to_string(form)) == name);
+  }
+  CHECK(eq12_form_names() == "printed|cancelled|held");
+  CHECK_THROWS_WITH(parse_eq12_form("eq12"), "'eq12' is not a form of Eq. 12: printed|cancelled|held");
+  const Eq12Strength<double> printed, cancelled = Eq12Strength<double>::cancelled();
+  const HeldEq12Strength<double> held;
+  for (const double strain : {0.0, 0.03, 0.065, 0.1, 0.1241, 0.15}) {
+    CAPTURE(strain);
+    CHECK(Eq12InForm<double>(Eq12Form::printed)(strain) == printed(strain));
+    CHECK(Eq12InForm<double>(Eq12Form::cancelled)(strain) == cancelled(strain));
+    CHECK(Eq12InForm<double>(Eq12Form::held)(strain) == held(strain));
+  }
+}
+
+TEST_CASE("Parameters: the docs' table is the declarations'", "[parameters][docs]") {
+  std::ifstream page(MICROCONTACT_DOCS_DIR "/laws/README.md");
+  REQUIRE(page);
+  std::set<std::string> rows;
+  for (std::string line; std::getline(page, line);)
+    if (line.rfind("| `", 0) == 0) rows.insert(line);
+  const auto readers = [](Parameter p) {
+    std::string all;
+    const auto add = [&](const char* slot, const std::string& names) {
+      if (names.empty()) return;
+      std::string listed = names;
+      for (std::size_t at; (at = listed.find('|')) != std::string::npos;) listed.replace(at, 1, ", ");
+      all += (all.empty() ? "" : "; ") + std::string(slot) + ": " + listed;
+    };
+    add("normal", NormalParts::readers(p));
+    add("tangential", TangentialParts::readers(p));
+    add("rolling", RollingParts::readers(p));
+    add("damping", DampingParts::readers(p));
+    return all;
+  };
+  const auto cells = [](const std::string& row) {
+    std::vector<std::string> c;
+    for (std::size_t at = 2, end; at < row.size(); at = end + 3) {
+      end = row.find(" | ", at);
+      if (end == std::string::npos) end = row.size() - 2;
+      c.push_back(row.substr(at, end - at));
+    }
+    return c;
+  };
+  for (const auto& d : parameter_table) {
+    CAPTURE(d.name);
+    std::vector<std::string> row;
+    for (const auto& r : rows)
+      if (cells(r).at(0) == std::string("`") + d.name + "`") row = cells(r);
+    REQUIRE(row.size() == 7);
+    CHECK(row[1] == d.symbol);
+    CHECK(row[2] == d.unit);
+    CHECK(std::stod(row[3]) == d.default_value);
+    CHECK(row[4] == range_text(d.range));
+    std::string read_by = readers(d.id);
+    if (read_by == "normal: linear, bonded") read_by = "normal: every part";
+    CHECK(row[5] == read_by);
+    CHECK(row[6].rfind(d.meaning, 0) == 0);
+  }
+}
