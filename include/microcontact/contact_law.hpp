@@ -327,6 +327,9 @@ using RollingFrictionContact = ContactLaw<T, LinearNormal, CoulombTangential, Pl
 /// The minimal law: linear normal and Coulomb.
 template <class T>
 using FrictionalContact = ContactLaw<T, LinearNormal, CoulombTangential>;
+/// A frictionless linear contact, the walls' law of both hosts (dem2d, fix microcontact/wall).
+template <class T>
+using FrictionlessContact = ContactLaw<T, LinearNormal, NoTangential>;
 
 using BondedContactd = BondedContact<double>;
 using BondedContactf = BondedContact<float>;
