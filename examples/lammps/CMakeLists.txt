@@ -8,15 +8,17 @@ set_property(CACHE MICROCONTACT_LAMMPS_ROUTE PROPERTY STRINGS driver plugin)
 find_package(LAMMPS REQUIRED)
 find_package(MPI REQUIRED COMPONENTS CXX)
 
-# liblammps-dev's headers include <fmt/format.h>, which only LAMMPS's own source ships: with Debian's LAMMPS,
-# fetch-fmt.sh takes it from the matching source package; with a LAMMPS of your own, name its src/ folder.
-set(LAMMPS_FMT_DIR "" CACHE PATH "folder holding LAMMPS's bundled fmt/format.h (empty: fetch Debian's)")
+# liblammps-dev's headers include <fmt/format.h>, and the pair style needs neigh_request.h, which only LAMMPS's own
+# source ships: with Debian's LAMMPS, fetch-headers.sh takes them from the matching source package; with a LAMMPS of
+# your own, name its src/ folder.
+set(LAMMPS_FMT_DIR "" CACHE PATH "folder holding LAMMPS's bundled fmt/format.h and neigh_request.h (empty: fetch \
+Debian's)")
 set(lammps_fmt ${LAMMPS_FMT_DIR})
 if(NOT lammps_fmt)
   set(lammps_fmt ${CMAKE_CURRENT_BINARY_DIR}/lammps-fmt)
-  execute_process(COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fetch-fmt.sh ${lammps_fmt} RESULT_VARIABLE fetched)
+  execute_process(COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fetch-headers.sh ${lammps_fmt} RESULT_VARIABLE fetched)
   if(NOT fetched EQUAL 0)
-    message(FATAL_ERROR "examples/lammps: no fmt headers for LAMMPS (examples/lammps/fetch-fmt.sh)")
+    message(FATAL_ERROR "examples/lammps: no fmt headers and neigh_request.h for LAMMPS (examples/lammps/fetch-headers.sh)")
   endif()
 endif()
 

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Installs what examples/lammps needs on Debian 12, when run as root; otherwise says what to install.
 # Debian's LAMMPS (29 Sep 2021, update 2) with OpenMPI, its development files, and a deb-src entry for the lammps source
-# package, from which fetch-fmt.sh takes the fmt headers that liblammps-dev's headers include but do not ship and
+# package, from which fetch-headers.sh takes the headers that liblammps-dev lacks (fmt, neigh_request.h) and
 # build-lammps.sh builds LAMMPS with its PLUGIN package (dpkg-dev unpacks it; cmake, ninja-build and g++ build it).
 set -euo pipefail
 packages=(lammps liblammps-dev libopenmpi-dev openmpi-bin xz-utils dpkg-dev)

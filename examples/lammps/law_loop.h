@@ -121,13 +121,18 @@ class LawLoop final : public Loop {
     if constexpr (Ledger::enabled) ledger = fr.account->ledger;
     double* stored = fr.history->states();
     for (int ii = 0; ii < inum; ++ii) {
-      const int i = ilist[ii];
+      const int i = ilist[ii];  // owned
       const int* neighbours = firstneigh[i];
+      // Atom i is read once and its sums kept in registers: the stores to the partners' sums could alias them.
+      const Disk<double> di = at.disk(i);
+      const LAMMPS_NS::tagint tag_i = at.tag[i];
+      Vector2<double> force_i(0.0, 0.0);
+      double torque_i = 0.0;
       for (int jj = 0, n = numneigh[i]; jj < n; ++jj, stored += words) {
         const int j = neighbours[jj] & NEIGHMASK;
         State s;
         std::memcpy(static_cast<void*>(&s), stored, sizeof s);
-        if (at.apart(i, j) && !Law::bonded(s)) {  // no force, no history
+        if (at.apart(di, j) && !Law::bonded(s)) {  // no force, no history
           if constexpr (damped && Ledger::enabled) {
             if (!setup && (stored[law_words] != 0.0 || stored[law_words + 1] != 0.0)) {
               const int a = at.tag[i] < at.tag[j] ? i : j, b = a == i ? j : i;
@@ -138,9 +143,10 @@ class LawLoop final : public Loop {
           reset(stored);
           continue;
         }
-        const int a = at.tag[i] < at.tag[j] ? i : j;
-        const int b = a == i ? j : i;
-        const Disk<double> da = at.disk(a), db = at.disk(b);
+        const bool i_first = tag_i < at.tag[j];
+        const int a = i_first ? i : j, b = i_first ? j : i;
+        const Disk<double> dj = at.disk(j);
+        const Disk<double>&da = i_first ? di : dj, &db = i_first ? dj : di;
         ContactGeometry<double> g = disk_disk(da, db, step.dt);
         if (g.increment.overlap <= 0.0 && !Law::bonded(s)) {
           if constexpr (damped && Ledger::enabled) {
@@ -179,10 +185,18 @@ class LawLoop final : public Loop {
         }
         if (!setup) save(s, stored);
         const PairLoad<double> load = pair_load(g, r);
-        if (a < nlocal) at.add(a, load.force_i, load.torque_i);
-        if (b < nlocal) at.add(b, -load.force_i, load.torque_j);
+        if (i_first) {
+          force_i = force_i + load.force_i;
+          torque_i += load.torque_i;
+          if (j < nlocal) at.add(j, -load.force_i, load.torque_j);
+        } else {
+          force_i = force_i - load.force_i;
+          torque_i += load.torque_j;
+          if (j < nlocal) at.add(j, load.force_i, load.torque_i);
+        }
         if (tally) tally->pair(a, b, load.force_i, da.position - db.position);
       }
+      at.add(i, force_i, torque_i);
     }
     if constexpr (Ledger::enabled) fr.account->ledger = ledger;
   }
@@ -209,9 +223,9 @@ class LawLoop final : public Loop {
     }
     /// Apart by more than rounding: the centre distance exceeds the radii's sum by a relative 5e-13, so that
     /// disk_disk's overlap would be negative too. The test needs no square root and no state.
-    bool apart(int i, int j) const noexcept {
-      const double dx = x[3 * j] - x[3 * i], dy = x[3 * j + 1] - x[3 * i + 1];
-      const double reach = radius[i] + radius[j];
+    bool apart(const Disk<double>& i, int j) const noexcept {
+      const double dx = x[3 * j] - i.position.x(), dy = x[3 * j + 1] - i.position.y();
+      const double reach = i.radius + radius[j];
       return dx * dx + dy * dy > reach * reach * (1.0 + 1e-12);
     }
     void add(int k, const Vector2<double>& force, double moment) const noexcept {

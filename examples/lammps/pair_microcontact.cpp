@@ -14,6 +14,7 @@
 #include "input.h"
 #include "memory.h"
 #include "modify.h"
+#include "neigh_request.h"
 #include "neighbor.h"
 #include "update.h"
 #include "variable.h"
@@ -180,7 +181,10 @@ void PairMicrocontact::init_style() {
     if (strength_index_ < 0 || !input->variable->equalstyle(strength_index_))
       error->all(FLERR, "pair_style microcontact: " + strength_variable_ + " is not an equal-style variable");
   }
-  neighbor->request(this, instance_me);
+  // As pair granular: without a cutoff a pair is listed while its gap r - r_i - r_j is below the skin (a size list),
+  // not while r is below twice the largest radius plus the skin, which lists many more pairs of small disks.
+  const int request = neighbor->request(this, instance_me);
+  if (cutoff_ == 0.0) neighbor->requests[request]->size = 1;
 
   history();
   if (history_->law().empty()) history_->name_law(loop_->name());
