@@ -46,7 +46,7 @@ endif()
 if(MICROCONTACT_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
-# The LAMMPS host (docs/lammps.md); its tests take their packing from bench/lammps.
+# The LAMMPS host (docs/lammps.md), with the packing of its tests and benchmark (bench/lammps/run.sh).
 if(MICROCONTACT_BUILD_LAMMPS)
   add_subdirectory(examples/lammps)
   if(MICROCONTACT_BUILD_TESTS)

@@ -10,4 +10,3 @@ add_executable(microcontact_bench bench_contact.cpp)
 target_link_libraries(microcontact_bench PRIVATE microcontact::microcontact microcontact_strict benchmark::benchmark)
 
 add_subdirectory(tradeoffs)  # run time against error and the stability sweeps: bench/tradeoffs/run.sh
-add_subdirectory(lammps)     # side by side with LAMMPS on one packing: bench/lammps/run.sh

@@ -1,106 +1,61 @@
 #!/usr/bin/env bash
-# microcontact and LAMMPS side by side on one 2D packing, one core each (docs/performance.md,
-# "Side by side with LAMMPS"): agreement of forces and torques, then time per contact per step.
-#   bench/lammps/run.sh            (RUNS=5 STEPS=1000 OUT_DIR=out/lammps BUILD_DIR=/tmp/build-lammps-side-by-side)
-# Installs Debian's lammps package when run as root and lmp is missing. Writes OUT_DIR/summary.md.
+# The LAMMPS benchmark (docs/performance.md, "pair_style microcontact in LAMMPS"): the pair styles inside one LAMMPS,
+# the driver lmp_microcontact of examples/lammps, on the packing of examples/lammps (lammps_packing) under 1000 steps
+# of prescribed motion, newton off, on 1 and 2 processes:
+#   1. against LAMMPS's own styles on the 21,000-disk packing: pair granular (granular.lmp) against
+#      microcontact.lmp, the same with a compute microcontact defined (microcontact_compute.lmp), and
+#      gran/hooke/history (hooke.lmp) against microcontact_no_rolling.lmp, the same physics; RUNS rounds, each running
+#      every case once (interleaved, so that a busy machine slows all alike); the medians of LAMMPS's Pair time (the
+#      average over processes) and Loop time, ns per contact per step, and each ratio within this run;
+#   2. scaling: microcontact.lmp on packings of about each of SIZES disks, SCALING_RUNS interleaved rounds, 10^7 / N
+#      steps (at least 10): Pair ns per contact per step, LAMMPS's memory per disk and per contact (all processes),
+#      as a table and OUT_DIR/scaling.svg.
+#   bench/lammps/run.sh [BUILD]   (RUNS=5 SCALING_RUNS=3 SIZES="1000 10000 100000 1000000" OUT_DIR=out/lammps)
+# BUILD: a build folder of the repository with -DMICROCONTACT_BUILD_LAMMPS=ON, configured here (Release, g++) when it
+# has no lmp_microcontact; default build/lammps-bench. Writes OUT_DIR/summary.md. A measurement, not a test: the
+# forces agree (tests/lammps/granular_agreement.sh).
 set -euo pipefail
-
 repo=$(cd "$(dirname "$0")/../.." && pwd)
-here="$repo/bench/lammps"
-runs=${RUNS:-5}
-steps=${STEPS:-1000}
+here=$repo/bench/lammps
+build=$(realpath -m "${1:-$repo/build/lammps-bench}")
+runs=${RUNS:-5} scaling_runs=${SCALING_RUNS:-3} sizes=${SIZES:-1000 10000 100000 1000000}
 out=${OUT_DIR:-$repo/out/lammps}
-build=${BUILD_DIR:-/tmp/build-lammps-side-by-side}
-export OMP_NUM_THREADS=1
-
-if ! command -v lmp >/dev/null; then
-  if [ "$(id -u)" = 0 ]; then
-    apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq lammps
-  else
-    echo "run.sh: lmp not found; install Debian's lammps package (apt-get install lammps)" >&2
-    exit 1
-  fi
+if [[ ! -f $build/build.ninja ]]; then
+  cmake -S "$repo" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=g++ \
+    -DMICROCONTACT_BUILD_LAMMPS=ON >/dev/null
 fi
-lmp -h 2>/dev/null | grep GRANULAR >/dev/null || { echo "run.sh: this lmp lacks the GRANULAR package" >&2; exit 1; }
-
-cmake -S "$here" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
-cmake --build "$build" --target lammps_packing lammps_pair_bench -j2 >/dev/null
+nice cmake --build "$build" --target lmp_microcontact lammps_packing -j2 >/dev/null
+lmp=$build/examples/lammps/lmp_microcontact packing=$build/examples/lammps/lammps_packing
 mkdir -p "$out"
+out=$(cd "$out" && pwd)
+export OMP_NUM_THREADS=1 OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
 
-echo "== packing"
-"$build/lammps_packing" generate "$out" | tee "$out/packing.txt"
-
-lammps() {  # lammps STEPS NAME: the deck on the packing, log and dump under OUT_DIR
-  lmp -in "$here/in.side_by_side.lmp" -var dir "$out" -var steps "$1" -var dump "$out/$2.dump" \
-      -log "$out/$2.log" -screen none
+bench() {  # bench DIR CASE PROCESSES STEPS LOG
+  mpirun -np "$3" "$lmp" -in "$here/in.bench.lmp" -var dir "$1" -var here "$here" -var pair "$here/$2.lmp" \
+    -var steps "$4" -log "$5" -screen none
 }
 
-echo "== agreement (static: run 0; motion: run $steps of the prescribed velocities and spins)"
-lammps 0 static
-"$build/lammps_packing" compare "$out/packing.data" 0 "$out/static.dump" | tee "$out/agreement.txt"
-
-echo "== timing: $runs interleaved runs of each code, $steps steps each"
-for k in $(seq 1 "$runs"); do
-  lammps "$steps" "motion-$k"
-  "$build/lammps_pair_bench" "$out/packing.data" --steps="$steps" --benchmark_format=json \
-      --benchmark_out="$out/microcontact-$k.json" --benchmark_out_format=json >/dev/null 2>&1
-  echo "run $k done"
+echo "== 1. against LAMMPS's styles: $runs interleaved rounds" >&2
+mkdir -p "$out/styles" && cd "$out/styles"
+"$packing" generate . >packing.txt
+cases="granular microcontact microcontact_compute hooke microcontact_no_rolling"
+for run in $(seq "$runs"); do
+  for np in 1 2; do
+    for case in $cases; do bench . $case $np 1000 $case.$np.$run.log; done
+  done
 done
-for k in $(seq 2 "$runs"); do
-  cmp -s "$out/motion-1.dump" "$out/motion-$k.dump" || { echo "run.sh: LAMMPS runs differ" >&2; exit 1; }
-done
-"$build/lammps_packing" compare "$out/packing.data" "$steps" "$out/motion-1.dump" | tee -a "$out/agreement.txt"
 
-python3 - "$out" "$runs" "$steps" <<'EOF' | tee "$out/summary.md"
-import json, re, statistics, sys
-out, runs, steps = sys.argv[1], int(sys.argv[2]), int(sys.argv[3])
-def lammps(k):
-    log = open(f"{out}/motion-{k}.log").read()
-    pair = re.search(r"^Pair\s*\|\s*(\S+)\s*\|\s*(\S+)\s*\|\s*(\S+)\s*\|\s*(\S+)\s*\|\s*(\S+)\s*\|", log, re.M)
-    loop = re.search(r"^Loop time of (\S+) on 1 procs for (\d+) steps with (\d+) atoms", log, re.M)
-    use = re.search(r"^(\S+)% CPU use with 1 MPI tasks x 1 OpenMP threads", log, re.M)
-    contacts = [int(m.group(1)) / 2 for m in re.finditer(r"^\s+\d+\s+\d+\s+(\d+)\s*$", log, re.M)]
-    wall, cpu_share = float(pair.group(2)), float(pair.group(5)) / 100
-    return dict(pair_wall=wall, pair_cpu=wall * cpu_share, loop_cpu=float(loop.group(1)) * float(use.group(1)) / 100,
-                atoms=int(loop.group(3)), contacts=sum(contacts) / len(contacts))
-def ours(k):
-    runs = {b["run_name"]: b for b in json.load(open(f"{out}/microcontact-{k}.json"))["benchmarks"]}
-    return dict(contact=runs["forces/iterations:%d" % steps]["contact_time"],
-                particle=runs["step/iterations:%d" % steps]["particle_time"],
-                contacts=runs["forces/iterations:%d" % steps]["contacts"])
-L = [lammps(k) for k in range(1, runs + 1)]
-O = [ours(k) for k in range(1, runs + 1)]
-n = L[0]["atoms"]
-med = statistics.median
-l_contact = [x["pair_cpu"] / steps / O[0]["contacts"] * 1e9 for x in L]
-l_contact_wall = [x["pair_wall"] / steps / O[0]["contacts"] * 1e9 for x in L]
-l_particle = [x["loop_cpu"] / steps / n * 1e9 for x in L]
-o_contact = [x["contact"] * 1e9 for x in O]
-o_particle = [x["particle"] * 1e9 for x in O]
-fmt = lambda v: " ".join("%.1f" % x for x in v)
-print(f"Contacts per step: microcontact {O[0]['contacts']:.0f} (mean over the run), "
-      f"LAMMPS compute contact/atom {med([x['contacts'] for x in L]):.0f} (mean of first and last step); "
-      f"{n} disks, {steps} steps, {runs} runs of each code, interleaved.\n")
-print("| per step, one core, CPU time | LAMMPS (pair granular) | microcontact | LAMMPS / microcontact |")
-print("|---|---|---|---|")
-print(f"| pair computation, ns per contact (median) | {med(l_contact):.1f} | {med(o_contact):.1f} | "
-      f"{med(l_contact) / med(o_contact):.2f} |")
-print(f"| whole step, ns per disk (median) | {med(l_particle):.1f} | {med(o_particle):.1f} | "
-      f"{med(l_particle) / med(o_particle):.2f} |")
-ratios = [a / b for a, b in zip(l_contact, o_contact)]
-print(f"\nPer-round ratio (LAMMPS / microcontact, pair per contact): {fmt(ratios)}; median {med(ratios):.2f}.")
-print(f"All runs, ns per contact: LAMMPS {fmt(l_contact)}; microcontact {fmt(o_contact)}.")
-print(f"LAMMPS Pair wall time, ns per contact: {fmt(l_contact_wall)} (the machine is shared).")
-print(f"Target (>= 3x faster per contact): {'met' if med(l_contact) / med(o_contact) >= 3 else 'NOT met'}.")
-print("\n| agreement | kinematics (ours) | contacts | sliding | at rolling limit | force max | force rms "
-      "| torque max | torque rms |")
-print("|---|---|---|---|---|---|---|---|---|")
-for line in open(f"{out}/agreement.txt"):
-    w = line.split()
-    v = dict(zip(w[0::2], w[1::2]))
-    case = "static (run 0)" if v["steps"] == "0" else f"after {v['steps']} steps of motion"
-    torque = ("0 (both 0)", "0 (both 0)") if v["torque_mean"] == "0" else (v["torque_max_rel"], v["torque_rms_rel"])
-    print(f"| {case} | {'library (objective)' if v['kinematics'] == 'library' else 'slip velocity with arms r (as LAMMPS)'} | {v['contacts']} | {v['sliding']} "
-          f"| {v['rolling_at_limit']} | {v['force_max_rel']} | {v['force_rms_rel']} | {torque[0]} | {torque[1]} |")
-print("\nDifferences: max and rms over disks of |ours - LAMMPS| / mean over disks of |LAMMPS|.")
-EOF
+echo "== 2. scaling: $scaling_runs interleaved rounds of $sizes disks" >&2
+for n in $sizes; do
+  side=$(python3 -c "import math; print(max(4, 2 * round(math.sqrt($n) / 2)))")
+  mkdir -p "$out/scaling/$n" && (cd "$out/scaling/$n" && "$packing" generate . $side $side >packing.txt)
+done
+for run in $(seq "$scaling_runs"); do
+  for n in $sizes; do
+    for np in 1 2; do
+      (cd "$out/scaling/$n" && bench . microcontact $np $((10000000 / n > 10 ? 10000000 / n : 10)) $np.$run.log)
+    done
+  done
+done
+
+python3 "$here/summary.py" "$out" "$runs" "$scaling_runs" $sizes | tee "$out/summary.md"

@@ -44,7 +44,7 @@ class PairMicrocontact : public Pair {
   std::string strength_variable_;       ///< or an equal-style variable: R_nb itself, or the strain of Eq. 12
   int strength_index_ = -1;             ///< of that variable, found at init
   std::function<double(double)> eq12_;  ///< R_nb of the strain variable: a form of Eq. 12, or empty
-  double cutoff_ = 0.0;                 ///< largest centre distance of a contact, m (0: twice the largest radius)
+  double cutoff_ = 0.0;                 ///< largest centre distance of a contact, m (0: a size-based list)
   double contact_reach_ = 0.0;          ///< the cutoff in use: cutoff_ or twice the largest radius at init, m
   int partners_ = 16;
 };

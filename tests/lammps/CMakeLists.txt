@@ -1,4 +1,4 @@
-# pair_style microcontact in LAMMPS (docs/lammps.md), CTest label "lammps". The packing comes from bench/lammps. The
+# pair_style microcontact in LAMMPS (docs/lammps.md), CTest label "lammps". The packing comes from examples/lammps. The
 # tests run `lmp` as examples/lammps says (MICROCONTACT_LAMMPS_ROUTE): the driver lmp_microcontact, or a LAMMPS's own
 # lmp with the plugin loaded. The target lammps_tests builds what they need.
 get_property(lmp GLOBAL PROPERTY microcontact_lmp)
@@ -68,14 +68,10 @@ set_tests_properties(lammps_dashpot_order PROPERTIES LABELS lammps)
 add_test(NAME lammps_stretch COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/stretch.sh ${lmp} ${CMAKE_CURRENT_BINARY_DIR}/stretch)
 set_tests_properties(lammps_stretch PROPERTIES LABELS lammps)
 
-if(NOT TARGET lammps_packing)
-  message(WARNING "tests/lammps needs bench/lammps (MICROCONTACT_BUILD_BENCH=ON): its tests are left out")
-  return()
-endif()
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_dependencies(lammps_tests lammps_packing)
 
-# The tests on the packing of bench/lammps: each script's name, and the MPI processes it runs on.
+# The tests on the packing of examples/lammps (lammps_packing): each script's name, and the MPI processes it runs on.
 foreach(case "granular_agreement;1" "mpi_equivalence;2" "restart_equivalence;2")
   list(GET case 0 name)
   list(GET case 1 processes)

@@ -1,5 +1,5 @@
-/// @brief The 2D packing run side by side with LAMMPS: generator, LAMMPS data file, pair list and the host's
-/// force loop (docs/performance.md, "Side by side with LAMMPS").
+/// @brief The 2D packing of the LAMMPS tests and benchmark: generator, LAMMPS data file, pair list and the library's
+/// own force loop on it, which the tests set against the pair style (docs/performance.md, docs/lammps.md).
 #pragma once
 
 #include <algorithm>
@@ -14,7 +14,7 @@
 
 #include "microcontact/microcontact.hpp"
 
-namespace microcontact::side_by_side {
+namespace microcontact::lammps::packing {
 
 using Vector2d = Vector2<double>;
 
@@ -103,7 +103,7 @@ inline Packing generate(const Scene& s) {
 inline void write_lammps_data(const std::string& path, const Packing& p, int types) {
   std::FILE* f = std::fopen(path.c_str(), "w");
   if (!f) throw std::runtime_error("cannot write " + path);
-  std::fprintf(f, "microcontact side-by-side packing (bench/lammps)\n\n%zu atoms\n%d atom types\n\n", p.disks.size(),
+  std::fprintf(f, "microcontact packing (examples/lammps/packing.hpp)\n\n%zu atoms\n%d atom types\n\n", p.disks.size(),
                types);
   std::fprintf(f, "0 %.17g xlo xhi\n0 %.17g ylo yhi\n-0.5 0.5 zlo zhi\n\nAtoms # sphere\n\n", p.lx, p.ly);
   for (std::size_t k = 0; k < p.disks.size(); ++k) {
@@ -315,4 +315,4 @@ class ForceLoop {
   std::size_t contacts_ = 0;
 };
 
-}  // namespace microcontact::side_by_side
+}  // namespace microcontact::lammps::packing

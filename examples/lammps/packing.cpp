@@ -1,5 +1,6 @@
-// The side-by-side packing with LAMMPS (docs/performance.md, "Side by side with LAMMPS"):
-//   lammps_packing generate DIR          writes DIR/packing.data and DIR/settings.lmp (pair_coeff mapping)
+// The packing of the LAMMPS tests and benchmark (docs/performance.md, "pair_style microcontact in LAMMPS"):
+//   lammps_packing generate DIR [COLUMNS ROWS]   writes DIR/packing.data and DIR/settings.lmp (pair_coeff mapping);
+//                                                the lattice 150 x 140 unless COLUMNS x ROWS (ROWS even) is given
 //   lammps_packing compare DATA N DUMP   our forces after N steps of the prescribed motion against a LAMMPS
 //                                        dump (write_dump custom id fx fy tqz, sorted by id)
 #include <cmath>
@@ -16,7 +17,7 @@
 namespace {
 
 using namespace microcontact;
-using namespace microcontact::side_by_side;
+using namespace microcontact::lammps::packing;
 using Law = RollingFrictionContactd;
 
 /// LAMMPS's pair granular for one type pair, mapped onto our law (n points from j to i in LAMMPS):
@@ -30,7 +31,7 @@ void write_lammps_settings(const std::string& path, const Scene& s) {
   std::FILE* f = std::fopen(path.c_str(), "w");
   if (!f) throw std::runtime_error("cannot write " + path);
   const Parameters<double>& p = s.law;
-  std::fprintf(f, "# microcontact RollingFrictionContactd as LAMMPS pair granular (bench/lammps/packing_forces.cpp)\n");
+  std::fprintf(f, "# microcontact RollingFrictionContactd as LAMMPS pair granular (examples/lammps/packing.cpp)\n");
   std::fprintf(f, "pair_style granular\n");
   for (int a = 1; a <= s.types(); ++a) {
     for (int b = a; b <= s.types(); ++b) {
@@ -48,8 +49,7 @@ void write_lammps_settings(const std::string& path, const Scene& s) {
   std::fclose(f);
 }
 
-int generate_command(const std::string& dir) {
-  const Scene scene;
+int generate_command(const std::string& dir, const Scene& scene) {
   const Packing packing = generate(scene);
   write_lammps_data(dir + "/packing.data", packing, scene.types());
   write_lammps_settings(dir + "/settings.lmp", scene);
@@ -155,9 +155,15 @@ int compare_command(const std::string& data, int steps, const std::string& dump)
 int main(int argc, char** argv) {
   try {
     const std::string command = argc > 1 ? argv[1] : "";
-    if (command == "generate" && argc == 3) return generate_command(argv[2]);
+    if (command == "generate" && argc == 3) return generate_command(argv[2], Scene{});
+    if (command == "generate" && argc == 5) {
+      Scene scene;
+      scene.columns = std::atoi(argv[3]);
+      scene.rows = std::atoi(argv[4]);
+      return generate_command(argv[2], scene);
+    }
     if (command == "compare" && argc == 5) return compare_command(argv[2], std::atoi(argv[3]), argv[4]);
-    std::fprintf(stderr, "usage: %s generate DIR | compare DATA STEPS DUMP\n", argv[0]);
+    std::fprintf(stderr, "usage: %s generate DIR [COLUMNS ROWS] | compare DATA STEPS DUMP\n", argv[0]);
     return 2;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "lammps_packing: %s\n", e.what());
