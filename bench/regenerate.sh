@@ -3,7 +3,7 @@
 # after the other on this machine (about 20-40 minutes on 2 cores; run it on a quiet machine):
 #   1. per-contact update cost of each composition   bench/run_contact_bench.sh
 #   2. run time against error, stability sweeps      bench/tradeoffs/run.sh
-#   3. microcontact and LAMMPS side by side          bench/lammps/run.sh
+#   3. the LAMMPS pair style and its scaling       bench/lammps/run.sh
 #   4. the biaxial test: run time against error      bench/biaxial_sweep/run.sh
 # Each prints its table (markdown) and writes its CSV and SVG files; copy the tables into the docs.
 set -euo pipefail

@@ -3,6 +3,8 @@
 //                                                the lattice 150 x 140 unless COLUMNS x ROWS (ROWS even) is given
 //   lammps_packing compare DATA N DUMP   our forces after N steps of the prescribed motion against a LAMMPS
 //                                        dump (write_dump custom id fx fy tqz, sorted by id)
+#include "packing.hpp"
+
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -11,8 +13,6 @@
 #include <sstream>
 #include <string>
 #include <vector>
-
-#include "packing.hpp"
 
 namespace {
 

@@ -50,6 +50,14 @@ add_test(NAME lammps_refused_none
                  ${CMAKE_CURRENT_SOURCE_DIR}/refused/default.lmp -log none)
 set_tests_properties(lammps_refused_none PROPERTIES LABELS lammps PASS_REGULAR_EXPRESSION "Loop time of")
 
+# Without cutoff the pair style's list is LAMMPS's size-based one (r_i + r_j plus the skin), with one the plain one.
+add_test(NAME lammps_size_list COMMAND ${lmp} -in ${CMAKE_CURRENT_SOURCE_DIR}/in.size_list.lmp -var style " " -log none)
+set_tests_properties(lammps_size_list PROPERTIES LABELS lammps PASS_REGULAR_EXPRESSION "Total # of neighbors = 0\n")
+add_test(NAME lammps_size_list_cutoff
+         COMMAND ${lmp} -in ${CMAKE_CURRENT_SOURCE_DIR}/in.size_list.lmp -var style "cutoff 5e-3" -log none)
+set_tests_properties(lammps_size_list_cutoff PROPERTIES LABELS lammps PASS_REGULAR_EXPRESSION
+                     "Total # of neighbors = 1\n")
+
 # Ordinary workflows on a small bonded patch (workflows.sh): each gives the answer without it or is refused.
 foreach(case "compress;2" "restart;1" "hybrid;1" "unfix;1" "evaporate;2" "multi;2")
   list(GET case 0 name)
