@@ -8,15 +8,17 @@ set_property(CACHE MICROCONTACT_LAMMPS_ROUTE PROPERTY STRINGS driver plugin)
 find_package(LAMMPS REQUIRED)
 find_package(MPI REQUIRED COMPONENTS CXX)
 
-# liblammps-dev's headers include <fmt/format.h>, which only LAMMPS's own source ships: with Debian's LAMMPS,
-# fetch-fmt.sh takes it from the matching source package; with a LAMMPS of your own, name its src/ folder.
-set(LAMMPS_FMT_DIR "" CACHE PATH "folder holding LAMMPS's bundled fmt/format.h (empty: fetch Debian's)")
+# liblammps-dev's headers include <fmt/format.h>, and the pair style needs neigh_request.h, which only LAMMPS's own
+# source ships: with Debian's LAMMPS, fetch-headers.sh takes them from the matching source package; with a LAMMPS of
+# your own, name its src/ folder.
+set(LAMMPS_FMT_DIR "" CACHE PATH "folder holding LAMMPS's bundled fmt/format.h and neigh_request.h (empty: fetch \
+Debian's)")
 set(lammps_fmt ${LAMMPS_FMT_DIR})
 if(NOT lammps_fmt)
   set(lammps_fmt ${CMAKE_CURRENT_BINARY_DIR}/lammps-fmt)
-  execute_process(COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fetch-fmt.sh ${lammps_fmt} RESULT_VARIABLE fetched)
+  execute_process(COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fetch-headers.sh ${lammps_fmt} RESULT_VARIABLE fetched)
   if(NOT fetched EQUAL 0)
-    message(FATAL_ERROR "examples/lammps: no fmt headers for LAMMPS (examples/lammps/fetch-fmt.sh)")
+    message(FATAL_ERROR "examples/lammps: no fmt headers and neigh_request.h for LAMMPS (examples/lammps/fetch-headers.sh)")
   endif()
 endif()
 
@@ -26,6 +28,11 @@ set(styles pair_microcontact.cpp fix_microcontact_history.cpp compute_microconta
 add_executable(lmp_microcontact lmp_microcontact.cpp ${styles})
 target_include_directories(lmp_microcontact SYSTEM PRIVATE ${lammps_fmt})
 target_link_libraries(lmp_microcontact PRIVATE microcontact::microcontact microcontact_strict LAMMPS::lammps)
+
+# The packing of the LAMMPS tests and benchmark, and the library's own force loop on it (packing.hpp): a program of
+# the library alone.
+add_executable(lammps_packing packing.cpp)
+target_link_libraries(lammps_packing PRIVATE microcontact::microcontact microcontact_strict)
 
 # The plugin needs lammpsplugin.h, which a LAMMPS built with -D PKG_PLUGIN=on installs beside its other headers
 # (or name its src/ folder). Debian's LAMMPS has no PLUGIN package: then only the driver is built.

@@ -16,6 +16,7 @@
 #include "input.h"
 #include "memory.h"
 #include "modify.h"
+#include "neigh_request.h"
 #include "neighbor.h"
 #include "update.h"
 #include "variable.h"
@@ -112,7 +113,7 @@ void PairMicrocontact::settings(int narg, char** arg) {
     error->all(FLERR, std::string("pair_style microcontact: ") + e.what());
   }
   if (!(cutoff_ >= 0.0))
-    error->all(FLERR, "pair_style microcontact: cutoff must be >= 0 m (0: twice the largest radius)");
+    error->all(FLERR, "pair_style microcontact: cutoff must be >= 0 m (0: a size-based list)");
   if (partners_ < 1) error->all(FLERR, "pair_style microcontact: partners must be at least 1");
   try {
     loop_ = microcontact::lammps::make_loop(parts.normal, parts.tangential, parts.rolling, parts.damping, p);
@@ -184,7 +185,10 @@ void PairMicrocontact::init_style() {
     if (rnb_index_ < 0 || !input->variable->equalstyle(rnb_index_))
       error->all(FLERR, "pair_style microcontact: " + rnb_variable_ + " is not an equal-style variable");
   }
-  neighbor->request(this, instance_me);
+  // As pair granular: without a cutoff a pair is listed while its gap r - r_i - r_j is below the skin (a size list),
+  // not while r is below twice the largest radius plus the skin, which lists many more pairs of small disks.
+  const int request = neighbor->request(this, instance_me);
+  if (cutoff_ == 0.0) neighbor->requests[request]->size = 1;
 
   history();
   if (history_->law().empty()) history_->name_law(loop_->name());

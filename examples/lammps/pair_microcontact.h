@@ -44,7 +44,7 @@ class PairMicrocontact : public Pair {
   std::string rnb_variable_;                              ///< or an equal-style variable: R_nb, or Eq. 12's strain
   int rnb_index_ = -1;                                    ///< of that variable, found at init
   std::optional<microcontact::Eq12InForm<double>> eq12_;  ///< R_nb of the strain variable, or none
-  double cutoff_ = 0.0;         ///< largest centre distance of a contact, m (0: twice the largest radius)
+  double cutoff_ = 0.0;         ///< largest centre distance of a contact, m (0: a size-based list)
   double contact_reach_ = 0.0;  ///< the cutoff in use: cutoff_ or twice the largest radius at init, m
   int partners_ = 16;
 };

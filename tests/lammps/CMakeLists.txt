@@ -1,4 +1,4 @@
-# pair_style microcontact in LAMMPS (docs/lammps.md), CTest label "lammps". The packing comes from bench/lammps. The
+# pair_style microcontact in LAMMPS (docs/lammps.md), CTest label "lammps". The packing comes from examples/lammps. The
 # tests run `lmp` as examples/lammps says (MICROCONTACT_LAMMPS_ROUTE): the driver lmp_microcontact, or a LAMMPS's own
 # lmp with the plugin loaded. The target lammps_tests builds what they need.
 get_property(lmp GLOBAL PROPERTY microcontact_lmp)
@@ -52,6 +52,14 @@ add_test(NAME lammps_refused_none
                  ${CMAKE_CURRENT_SOURCE_DIR}/refused/default.lmp -log none)
 set_tests_properties(lammps_refused_none PROPERTIES LABELS lammps PASS_REGULAR_EXPRESSION "Loop time of")
 
+# Without cutoff the pair style's list is LAMMPS's size-based one (r_i + r_j plus the skin), with one the plain one.
+add_test(NAME lammps_size_list COMMAND ${lmp} -in ${CMAKE_CURRENT_SOURCE_DIR}/in.size_list.lmp -var style " " -log none)
+set_tests_properties(lammps_size_list PROPERTIES LABELS lammps PASS_REGULAR_EXPRESSION "Total # of neighbors = 0\n")
+add_test(NAME lammps_size_list_cutoff
+         COMMAND ${lmp} -in ${CMAKE_CURRENT_SOURCE_DIR}/in.size_list.lmp -var style "cutoff 5e-3" -log none)
+set_tests_properties(lammps_size_list_cutoff PROPERTIES LABELS lammps PASS_REGULAR_EXPRESSION
+                     "Total # of neighbors = 1\n")
+
 # Ordinary workflows on a small bonded patch (workflows.sh): each gives the answer without it or is refused.
 foreach(case "compress;2" "restart;1" "hybrid;1" "unfix;1" "evaporate;2" "multi;2")
   list(GET case 0 name)
@@ -70,14 +78,10 @@ set_tests_properties(lammps_dashpot_order PROPERTIES LABELS lammps)
 add_test(NAME lammps_stretch COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/stretch.sh ${lmp} ${CMAKE_CURRENT_BINARY_DIR}/stretch)
 set_tests_properties(lammps_stretch PROPERTIES LABELS lammps)
 
-if(NOT TARGET lammps_packing)
-  message(WARNING "tests/lammps needs bench/lammps (MICROCONTACT_BUILD_BENCH=ON): its tests are left out")
-  return()
-endif()
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_dependencies(lammps_tests lammps_packing)
 
-# The tests on the packing of bench/lammps: each script's name, and the MPI processes it runs on.
+# The tests on the packing of examples/lammps (lammps_packing): each script's name, and the MPI processes it runs on.
 foreach(case "granular_agreement;1" "mpi_equivalence;2" "restart_equivalence;2")
   list(GET case 0 name)
   list(GET case 1 processes)
