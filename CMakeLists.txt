@@ -60,7 +60,16 @@ if(MICROCONTACT_INSTALL)
   install(TARGETS microcontact EXPORT microcontactTargets)
   install(EXPORT microcontactTargets NAMESPACE microcontact::
           DESTINATION ${CMAKE_INSTALL_DATADIR}/cmake/microcontact)
-  configure_package_config_file(cmake/microcontactConfig.cmake.in
+  # The package's config file: Eigen first, then the exported target.
+  file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/microcontactConfig.cmake.in [=[
+@PACKAGE_INIT@
+
+include(CMakeFindDependencyMacro)
+find_dependency(Eigen3 3.4 NO_MODULE)
+include("${CMAKE_CURRENT_LIST_DIR}/microcontactTargets.cmake")
+check_required_components(microcontact)
+]=])
+  configure_package_config_file(${CMAKE_CURRENT_BINARY_DIR}/microcontactConfig.cmake.in
     ${CMAKE_CURRENT_BINARY_DIR}/microcontactConfig.cmake
     INSTALL_DESTINATION ${CMAKE_INSTALL_DATADIR}/cmake/microcontact)
   write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/microcontactConfigVersion.cmake

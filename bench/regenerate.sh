@@ -8,7 +8,7 @@
 # Each prints its table (markdown) and writes its CSV and SVG files; copy the tables into the docs.
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
-"$here/../cmake/install-debian-deps.sh"
+"$here/../examples/install-debian-deps.sh"
 for step in run_contact_bench.sh tradeoffs/run.sh lammps/run.sh biaxial_sweep/run.sh; do
   echo "== bench/$step" >&2
   "$here/$step"

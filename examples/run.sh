@@ -4,7 +4,7 @@
 # passed on to `biaxial` (e.g. --quick for a small sample, --help for the options).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
-"$root/cmake/build-examples.sh" examples contact_path biaxial
+"$root/examples/build.sh" examples contact_path biaxial
 build="$root/build/examples"
 mkdir -p "$root/out"
 demo="$root/out/contact_path_demo.csv"

@@ -16,7 +16,7 @@ usage: ./tests/run.sh [--fast | --long] [--help]
   --long   as without options, plus the long stability sweeps
   --help   this text
 
-On Debian 12 run as root it installs the packages it needs first (cmake/install-debian-deps.sh).
+On Debian 12 run as root it installs the packages it needs first (examples/install-debian-deps.sh).
 Build folders: build/gcc-release, build/lammps-src (LAMMPS from source), build/lammps-plugin, build/clang-release,
 build/sanitize.
 TEXT
@@ -38,7 +38,7 @@ esac
 (($# <= 1)) || { echo "tests/run.sh: one option at most" >&2; exit 2; }
 
 root=$(cd "$(dirname "$0")/.." && pwd)
-"$root/cmake/install-debian-deps.sh"
+"$root/examples/install-debian-deps.sh"
 jobs=$(nproc)
 
 run() {  # name, ctest label exclusion, then extra cmake arguments

@@ -4,7 +4,7 @@
 # with the same arguments are reused). Arguments go to reproduce.py (e.g. --seeds 5, --jobs 4).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
-"$root/cmake/build-examples.sh" reproduction biaxial
+"$root/examples/build.sh" reproduction biaxial
 build="$root/build/examples"
 python3 "$root/examples/reproduction/reproduce.py" "$build/examples/biaxial/biaxial" "$root/out/reproduction" \
   "$root/docs" "$@"

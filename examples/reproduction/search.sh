@@ -4,7 +4,7 @@
 # runs already in out/search/ with the same arguments are reused). Arguments go to search.py.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
-"$root/cmake/build-examples.sh" reproduction biaxial
+"$root/examples/build.sh" reproduction biaxial
 python3 "$root/examples/reproduction/search.py" "$root/build/examples/examples/biaxial/biaxial" "$root/out/search" \
   "$root/docs" "$@"
 echo "written: $root/docs/search.md and $root/docs/img/reproduction/search.json"

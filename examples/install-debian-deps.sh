@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # Installs what microcontact needs on Debian 12, when run as root; otherwise says what to install.
-#   cmake/install-debian-deps.sh           everything: the tests, benchmarks and examples, and the LAMMPS host
-#                                          (examples/lammps/install-deps.sh)
-#   cmake/install-debian-deps.sh examples  only what ./examples/run.sh needs
-#   cmake/install-debian-deps.sh reproduction  what ./examples/reproduction/run.sh needs (the examples' and python3)
+#   examples/install-debian-deps.sh               everything: the tests, benchmarks and examples, and the LAMMPS
+#                                                 host (examples/lammps/install-deps.sh)
+#   examples/install-debian-deps.sh examples      only what ./examples/run.sh needs
+#   examples/install-debian-deps.sh reproduction  what ./examples/reproduction/run.sh needs (the examples' and python3)
 set -euo pipefail
 packages=(cmake ninja-build g++ libeigen3-dev)
 case ${1:-} in
@@ -19,7 +19,7 @@ missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
-[[ -n ${1:-} ]] || "$(dirname "$0")/../examples/lammps/install-deps.sh"
+[[ -n ${1:-} ]] || "$(dirname "$0")/lammps/install-deps.sh"
 ((${#missing[@]} == 0)) && exit 0
 if [[ $(id -u) -eq 0 ]]; then
   echo "installing: ${missing[*]}" >&2
