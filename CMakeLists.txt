@@ -20,7 +20,7 @@ option(MICROCONTACT_BUILD_EXAMPLES "Build the examples" ${PROJECT_IS_TOP_LEVEL})
 option(MICROCONTACT_INSTALL "Generate the install target" ${PROJECT_IS_TOP_LEVEL})
 option(MICROCONTACT_BUILD_LAMMPS "Build the LAMMPS host (examples/lammps, tests/lammps; needs Debian's liblammps-dev)" OFF)
 option(MICROCONTACT_SANITIZE "Build our own targets with AddressSanitizer and UBSan" OFF)
-option(MICROCONTACT_FUZZ "Build the libFuzzer target tests/fuzz (clang)" OFF)
+option(MICROCONTACT_FUZZ "Build the libFuzzer target tests/contact_path/fuzz (clang)" OFF)
 
 # Warnings (and sanitizers) for our own targets only, never on the public target.
 add_library(microcontact_strict INTERFACE)

@@ -8,12 +8,12 @@ add_subdirectory(install)       # find_package and add_subdirectory from a consu
 add_subdirectory(integrator)    # the reference 2D integrator: closed-form answers
 add_subdirectory(biaxial)       # the biaxial example end to end (quick mode)
 add_subdirectory(stability)     # numerical stability (long sweeps carry the label "long")
-add_subdirectory(golden)        # stored responses of every composition along the bundled paths
+add_subdirectory(contact_path/golden)  # stored responses of every composition along the bundled paths
 add_subdirectory(options)       # each build option works on its own
 add_subdirectory(bench)         # the benchmark scripts' tables
 if(MICROCONTACT_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
     message(FATAL_ERROR "MICROCONTACT_FUZZ needs clang++ (-fsanitize=fuzzer), not ${CMAKE_CXX_COMPILER_ID}")
   endif()
-  add_subdirectory(fuzz)        # libFuzzer over contact_path's reader and the laws (clang)
+  add_subdirectory(contact_path/fuzz)  # libFuzzer over contact_path's reader and the laws (clang)
 endif()

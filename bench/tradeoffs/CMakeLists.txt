@@ -1,9 +1,8 @@
 # Run time against error, and the stability sweeps (docs/performance.md, docs/stability.md).
 # bench/tradeoffs/run.sh builds these in Release and regenerates every table and plot.
-# The two-disk scenes come from tests/stability (pair_stepper.hpp, pair_scenes.hpp); the SVG line
-# plots reuse examples/biaxial/plot.hpp.
-set(tradeoffs_includes ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests/stability
-                       ${PROJECT_SOURCE_DIR}/examples/biaxial)
+# The host measured is the two-disk one of examples/pair; the SVG line plots are examples/plot's.
+set(tradeoffs_includes ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/examples/pair
+                       ${PROJECT_SOURCE_DIR}/examples/plot)
 
 foreach(program rolling_tradeoffs impact_tradeoffs)
   add_executable(${program} ${program}.cpp)

@@ -1,5 +1,5 @@
 // Two-disk impacts: time step as a fraction of microcontact::critical_time_step against the error in
-// the restitution coefficient and the contact time (closed forms in tests/stability/pair_scenes.hpp),
+// the restitution coefficient and the contact time (closed forms in examples/pair/pair_scenes.hpp),
 // and the wall time per impact, from the same run. Writes impact.csv and two SVG plots.
 //   impact_tradeoffs [Google Benchmark flags] OUTDIR
 #include <benchmark/benchmark.h>
@@ -51,9 +51,9 @@ void impacts(benchmark::State& state, double zeta, double fraction) {
   state.counters["dt_over_tc"] = dt / impact.contact_time();
 }
 
-biaxial::Series series(const std::string& label, const std::string& colour, const std::vector<double>& x,
+plot::Series series(const std::string& label, const std::string& colour, const std::vector<double>& x,
                        const std::vector<double>& y) {
-  biaxial::Series s{label, colour, {}};
+  plot::Series s{label, colour, {}};
   for (std::size_t i = 0; i < x.size(); ++i) s.points.emplace_back(std::log10(x[i]), std::log10(std::max(y[i], 1e-12)));
   return s;
 }
@@ -70,9 +70,9 @@ int main(int argc, char** argv) {
 
   std::FILE* csv = tradeoffs::open_for_writing(dir + "/impact.csv");
   std::fprintf(csv, "zeta,fraction,dt_over_tc,steps,us_per_impact,e_error,tc_error\n");
-  biaxial::LinePlot e_plot{
+  plot::LinePlot e_plot{
       "Two-disk impact: restitution coefficient", "log10 wall time per impact (us)", "log10 relative error of e", {}};
-  biaxial::LinePlot tc_plot{
+  plot::LinePlot tc_plot{
       "Two-disk impact: contact time", "log10 wall time per impact (us)", "log10 relative error of t_c", {}};
   const char* colours[] = {"#1f77b4", "#d62728", "#2ca02c"};
   int c = 0;

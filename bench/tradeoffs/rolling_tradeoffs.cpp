@@ -86,19 +86,19 @@ int main(int argc, char** argv) {
   // The cyclic history, M against theta, both laws (theta in units of theta_0, M in N m).
   const auto& cyclic =
       *std::find_if(histories.begin(), histories.end(), [](const auto& h) { return h.name == "cyclic_fn_constant"; });
-  biaxial::LinePlot plot{"Cyclic rotation, F_n = 5 kN: Eq. 11 against Eq. 9", "theta / theta_0", "M (N m)", {}};
+  plot::LinePlot cyclic{"Cyclic rotation, F_n = 5 kN: Eq. 11 against Eq. 9", "theta / theta_0", "M (N m)", {}};
   const tradeoffs::Trace simplified =
       tradeoffs::trace(microcontact::BondedContactd(scales.params), cyclic, scales.bond_strength);
   const tradeoffs::Trace nonlinear =
       tradeoffs::trace(microcontact::BondedNonlinearContactd(scales.params), cyclic, scales.bond_strength);
-  biaxial::Series s{"Eq. 11 (simplified)", "#d62728", {}}, n{"Eq. 9 (nonlinear)", "#1f77b4", {}, "6,3"};
+  plot::Series s{"Eq. 11 (simplified)", "#d62728", {}}, n{"Eq. 9 (nonlinear)", "#1f77b4", {}, "6,3"};
   double theta = 0.0;
   for (std::size_t i = 0; i < cyclic.d_rotation.size(); ++i) {
     theta += cyclic.d_rotation[i];
     s.points.emplace_back(theta / scales.theta0(), simplified.moment[i]);
     n.points.emplace_back(theta / scales.theta0(), nonlinear.moment[i]);
   }
-  plot.series = {s, n};
-  plot.write(dir + "/rolling_cyclic.svg");
+  cyclic.series = {s, n};
+  cyclic.write(dir + "/rolling_cyclic.svg");
   return 0;
 }

@@ -58,7 +58,7 @@ int main(int argc, char** argv) {
   for (long n = 1000; n <= max_steps; n *= 10) at.push_back(n);
   csv = tradeoffs::open_for_writing(dir + "/drift.csv");
   std::fprintf(csv, "scalar,fraction,steps,max_relative,secular\n");
-  biaxial::LinePlot plot{
+  plot::LinePlot drift{
       "Undamped bonded pair: energy error against step count", "log10 steps", "log10 max |E - E0| / E0", {}};
   const char* colours[] = {"#1f77b4", "#aec7e8", "#d62728", "#ff9896"};
   int c = 0;
@@ -67,14 +67,14 @@ int main(int argc, char** argv) {
       const auto d = std::string(scalar) == "double" ? drift<double>(fraction, at) : drift<float>(fraction, at);
       char label[48];
       std::snprintf(label, sizeof label, "%s, dt = %g dt_c", scalar, fraction);
-      biaxial::Series s{label, colours[c++], {}};
+      plot::Series s{label, colours[c++], {}};
       for (std::size_t i = 0; i < at.size(); ++i) {
         std::fprintf(csv, "%s,%g,%ld,%.4e,%.4e\n", scalar, fraction, at[i], d[i].max_relative, d[i].secular);
         s.points.emplace_back(std::log10(double(at[i])), std::log10(d[i].max_relative));
       }
-      plot.series.push_back(s);
+      drift.series.push_back(s);
     }
   std::fclose(csv);
-  plot.write(dir + "/drift.svg");
+  drift.write(dir + "/drift.svg");
   return 0;
 }

@@ -9,9 +9,15 @@
 #include <vector>
 
 #include "microcontact/failure.hpp"
+#include "plot.hpp"
 #include "svg.hpp"
 
 namespace biaxial {
+
+// The pictures here and the line plots of main.cpp are drawn with examples/plot, which the benchmarks share.
+using plot::LinePlot;
+using plot::Series;
+using plot::Svg;
 
 /// What the pictures need of the scene at one instant, in m and N.
 struct Snapshot {

@@ -1,21 +1,26 @@
 // Golden responses: every composition of the parts (48 laws, double) driven along every bundled
-// path of examples/contact_path/paths, compared with the stored CSV files of this folder within
-// 4 ulp. A regression guard, not a proof: it fails when a rewrite (for speed, say) changes an
-// answer, which the law tests may not notice. After a deliberate change of behaviour, regenerate
-// the files (`golden write tests/golden`), look at the diff, and say why in the commit.
+// path of examples/contact_path/paths, as contact_path reads them, compared with the stored CSV files of
+// this folder. A regression guard, not a proof: it fails when a rewrite (for speed, say) changes an
+// answer, which the law tests may not notice. After a deliberate change of behaviour, regenerate the
+// files (`microcontact_golden write tests/contact_path/golden`), look at the diff, and say why in the
+// commit.
 //   golden check DIR   compare with DIR/<path>.csv; prints "N passed, N failed" and fails on any mismatch
 //   golden write DIR   write DIR/<path>.csv
+// A file holds the rows of each law in path order; only a law's first row names it, the others leave
+// the law field empty. Values are stored to 9 significant digits and must agree to 1e-8 of the larger
+// magnitude: that is twice the rounding of the stored digits, far above the few ulp (1e-16) by which a
+// reordered sum or another compiler may move a result, and far below any change of behaviour worth the
+// name (a force, energy or failure that differs in the eighth digit). Zeros and flags are exact.
 #include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <sstream>
 #include <string>
-#include <tuple>
 #include <utility>
 #include <vector>
 
-#include "law_test_support.hpp"
+#include "microcontact/microcontact.hpp"
 #include "path_csv.hpp"
 
 namespace {
@@ -26,37 +31,65 @@ using Row = std::vector<double>;
 const char* const paths[] = {"cyclic_shear",     "demo",           "eq12_strain_sweep",
                              "rolling_to_break", "shear_to_break", "tension_to_break"};
 const char* const header = "law,row,fn,fs,m,bonded,failure,stored,slip,rolling,damping,bond,exchange";
+constexpr double tolerance = 1e-8;  ///< relative; the files hold 9 significant digits
 
 /// One law along one path: the contact starts at rest with its bond installed; R_nb is Eq. 12 of the
-/// path's strain where the path has one, else 10 kN. Velocities are the increments over dt = 1e-7 s.
+/// path's strain where the path has one, else 10 kN. Velocities are the increments over dt = 1e-7 s,
+/// the effective mass is 1 g.
 template <class Law>
 std::vector<Row> drive(const std::vector<contact_path::PathRow>& path, bool eq12) {
-  law_test::DrivenContact<Law> c;
+  const Law law;
+  typename Law::State state{};
+  law.install_bond(state);
+  EnergyLedger<double> l;
   const Eq12Strength<double> strength;
+  StepContext<double> step{1e-7, 1e4};
+  contact_path::PathRow at;
   std::vector<Row> rows;
   for (const auto& p : path) {
-    c.step.bond_strength = eq12 ? strength(p.eps) : 1e4;
-    const Response<double> r = c.move_to({p.un, p.us, p.theta});
-    const EnergyLedger<double>& l = c.ledger;
-    rows.push_back({r.fn, r.fs, r.m, double(c.law.bonded(c.state)), double(int(c.law.failure(c.state))),
-                    c.law.stored_energy(c.state), l.slip, l.rolling, l.damping, l.bond_total(), l.exchange});
+    step.bond_strength = eq12 ? strength(p.eps) : 1e4;
+    Increment<double> in;
+    in.overlap = p.un;
+    in.d_shear = p.us - at.us;
+    in.d_rotation = p.theta - at.theta;
+    in.normal_velocity = (p.un - at.un) / step.dt;
+    in.shear_velocity = in.d_shear / step.dt;
+    in.effective_mass = 1e-3;
+    const Response<double> r = law.update(state, in, step, l);
+    at = p;
+    rows.push_back({r.fn, r.fs, r.m, double(law.bonded(state)), double(int(law.failure(state))),
+                    law.stored_energy(state), l.slip, l.rolling, l.damping, l.bond_total(), l.exchange});
   }
   return rows;
 }
 
-/// normal/tangential/rolling/damping, e.g. "bonded/bonded/simplified/none".
-template <class Law>
-std::string short_name() {
-  return std::string(Law::NormalPart::name) + "/" + Law::TangentialPart::name + "/" + Law::RollingPart::name + "/" +
-         Law::DampingPart::name;
-}
-
-/// Every composition along one path, as "law name, row index, values" lines.
-template <class... Laws>
-std::vector<std::pair<std::string, std::vector<Row>>> drive_all(std::tuple<Laws...>*,
-                                                                const std::vector<contact_path::PathRow>& path,
+/// Every composition along one path, named normal/tangential/rolling/damping (e.g.
+/// "bonded/bonded/simplified/none"), in the order of the library's part lists.
+std::vector<std::pair<std::string, std::vector<Row>>> drive_all(const std::vector<contact_path::PathRow>& path,
                                                                 bool eq12) {
-  return {{short_name<Laws>(), drive<Laws>(path, eq12)}...};
+  std::vector<std::pair<std::string, std::vector<Row>>> results;
+  const auto names = [](const std::string& joined) {
+    std::vector<std::string> list;
+    std::stringstream s(joined);
+    for (std::string name; std::getline(s, name, '|');) list.push_back(name);
+    return list;
+  };
+  for (const auto& n : names(NormalParts::names()))
+    for (const auto& t : names(TangentialParts::names()))
+      for (const auto& r : names(RollingParts::names()))
+        for (const auto& d : names(DampingParts::names()))
+          results.emplace_back(n + "/" + t + "/" + r + "/" + d, NormalParts::visit(n, [&](auto normal) {
+            return TangentialParts::visit(t, [&](auto tangential) {
+              return RollingParts::visit(r, [&](auto rolling) {
+                return DampingParts::visit(d, [&](auto damping) {
+                  return drive<ContactLaw<double, decltype(normal)::template part,
+                                          decltype(tangential)::template part, decltype(rolling)::template part,
+                                          decltype(damping)::template part>>(path, eq12);
+                });
+              });
+            });
+          }));
+  return results;
 }
 
 bool close(double a, double b) {
@@ -89,7 +122,7 @@ int main(int argc, char** argv) {
     const auto path =
         contact_path::read_path(in, source, {law.normal_stiffness(), law.shear_stiffness(), law.rolling_stiffness()});
     const bool eq12 = std::strcmp(name, "eq12_strain_sweep") == 0;
-    const auto results = drive_all(static_cast<law_test::AllCompositions<double>*>(nullptr), path, eq12);
+    const auto results = drive_all(path, eq12);
     const std::string file = dir + "/" + name + ".csv";
     if (write) {
       std::ofstream out(file);

@@ -1,4 +1,4 @@
-/// @brief Line plots as SVG: axes with nice ticks, labels, several series and a legend (docs/biaxial.md).
+/// @brief Line plots as SVG: axes with nice ticks, labels, several series and a legend, for the examples and benchmarks.
 #pragma once
 
 #include <algorithm>
@@ -11,7 +11,7 @@
 
 #include "svg.hpp"
 
-namespace biaxial {
+namespace plot {
 
 struct Series {
   std::string name;
@@ -97,4 +97,4 @@ struct LinePlot {
   }
 };
 
-}  // namespace biaxial
+}  // namespace plot

@@ -1,4 +1,4 @@
-/// @brief A minimal SVG writer: lines, polylines, circles, rectangles and text (docs/biaxial.md).
+/// @brief A minimal SVG writer: lines, polylines, circles, rectangles and text, for the pictures of the examples and benchmarks.
 #pragma once
 
 #include <fstream>
@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-namespace biaxial {
+namespace plot {
 
 /// Builds an SVG document in memory (coordinates in pixels, y down) and writes it to a file.
 class Svg {
@@ -107,4 +107,4 @@ class Svg {
   std::ostringstream body_;
 };
 
-}  // namespace biaxial
+}  // namespace plot
