@@ -30,7 +30,7 @@ using Row = std::vector<double>;
 
 const char* const paths[] = {"cyclic_shear",     "demo",           "eq12_strain_sweep",
                              "rolling_to_break", "shear_to_break", "tension_to_break"};
-const char* const header = "law,row,fn,fs,m,bonded,failure,stored,slip,rolling,damping,bond,exchange";
+const char* const header = "law,fn,fs,m,bonded,failure,stored,slip,rolling,damping,bond,exchange";
 constexpr double tolerance = 1e-8;  ///< relative; the files hold 9 significant digits
 
 /// One law along one path: the contact starts at rest with its bond installed; R_nb is Eq. 12 of the
@@ -92,11 +92,7 @@ std::vector<std::pair<std::string, std::vector<Row>>> drive_all(const std::vecto
   return results;
 }
 
-bool close(double a, double b) {
-  if (a == b) return true;
-  const double scale = std::max(std::abs(a), std::abs(b));
-  return std::abs(a - b) <= 4 * (std::nextafter(scale, INFINITY) - scale);
-}
+bool close(double a, double b) { return a == b || std::abs(a - b) <= tolerance * std::max(std::abs(a), std::abs(b)); }
 
 std::vector<std::string> split(const std::string& line) {
   std::vector<std::string> fields;
@@ -129,9 +125,9 @@ int main(int argc, char** argv) {
       out << header << '\n';
       for (const auto& [law, rows] : results)
         for (std::size_t k = 0; k < rows.size(); ++k) {
-          out << law << ',' << k;
+          out << (k == 0 ? law : "");
           char number[32];
-          for (double v : rows[k]) std::snprintf(number, sizeof number, ",%.17g", v), out << number;
+          for (double v : rows[k]) std::snprintf(number, sizeof number, ",%.9g", v), out << number;
           out << '\n';
         }
       if (!out) {
@@ -152,15 +148,16 @@ int main(int argc, char** argv) {
       for (std::size_t k = 0; k < rows.size(); ++k) {
         ++line_number;
         const auto fields = std::getline(stored, line) ? split(line) : std::vector<std::string>{};
-        bool same = fields.size() == rows[k].size() + 2 && fields[0] == law && fields[1] == std::to_string(k);
+        bool same = fields.size() == rows[k].size() + 1 && fields[0] == (k == 0 ? law : "");
         for (std::size_t f = 0; same && f < rows[k].size(); ++f) {
-          same = close(std::strtod(fields[f + 2].c_str(), nullptr), rows[k][f]);
+          same = close(std::strtod(fields[f + 1].c_str(), nullptr), rows[k][f]);
           if (!same && mismatches < 5)
             std::fprintf(stderr, "%s:%d: %s row %zu, column %s: stored %s, now %.17g\n", file.c_str(), line_number,
-                         law.c_str(), k, split(header)[f + 2].c_str(), fields[f + 2].c_str(), rows[k][f]);
+                         law.c_str(), k, split(header)[f + 1].c_str(), fields[f + 1].c_str(), rows[k][f]);
         }
-        if (!same && fields.size() != rows[k].size() + 2 && mismatches < 5)
-          std::fprintf(stderr, "%s:%d: expected %s row %zu\n", file.c_str(), line_number, law.c_str(), k);
+        if (!same && (fields.size() != rows[k].size() + 1 || fields[0] != (k == 0 ? law : "")) && mismatches < 5)
+          std::fprintf(stderr, "%s:%d: expected %s row %zu%s\n", file.c_str(), line_number, law.c_str(), k,
+                       k == 0 ? ", named" : ", the law field empty");
         mismatches += same ? 0 : 1;
       }
     std::printf("%s: %s (%d of %zu rows differ)\n", name, mismatches ? "FAILED" : "passed", mismatches,
