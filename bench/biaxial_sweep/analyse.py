@@ -11,21 +11,13 @@ import math
 import os
 import sys
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "examples", "plot"))
+from plot import interpolate, read_table  # noqa: E402 (examples/plot: CSV tables, interpolation)
+
 
 def curve(run_dir):
-    with open(os.path.join(run_dir, "stress_strain.csv")) as f:
-        rows = list(csv.DictReader(line for line in f if not line.startswith("#")))  # after the run id
-    return [float(r["axial_strain"]) for r in rows], [float(r["deviatoric_stress_mpa"]) for r in rows]
-
-
-def interpolate(xs, ys, x):
-    if x <= xs[0]:
-        return ys[0]
-    for i in range(1, len(xs)):
-        if x <= xs[i]:
-            t = (x - xs[i - 1]) / (xs[i] - xs[i - 1])
-            return ys[i - 1] + t * (ys[i] - ys[i - 1])
-    return ys[-1]
+    table = read_table(os.path.join(run_dir, "stress_strain.csv"))
+    return table["axial_strain"], table["deviatoric_stress_mpa"]
 
 
 def options(words):

@@ -14,7 +14,8 @@ import sys
 import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from reproduce import band_ratio, load, run_one  # noqa: E402 (the study's runner, loader and measures)
+from measures import band_ratio  # noqa: E402 (the study's measures, runner and loader)
+from runs import load, run_one  # noqa: E402
 
 # Factor -> (option, low level, high level). The design's generators: floaters = disks x stiffness,
 # damping = disks x compaction (resolution III: main effects aliased with two-factor interactions only).
