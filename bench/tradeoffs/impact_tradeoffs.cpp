@@ -52,7 +52,7 @@ void impacts(benchmark::State& state, double zeta, double fraction) {
 }
 
 plot::Series series(const std::string& label, const std::string& colour, const std::vector<double>& x,
-                       const std::vector<double>& y) {
+                    const std::vector<double>& y) {
   plot::Series s{label, colour, {}};
   for (std::size_t i = 0; i < x.size(); ++i) s.points.emplace_back(std::log10(x[i]), std::log10(std::max(y[i], 1e-12)));
   return s;

@@ -86,7 +86,7 @@ int main(int argc, char** argv) {
   // The cyclic history, M against theta, both laws (theta in units of theta_0, M in N m).
   const auto& cyclic =
       *std::find_if(histories.begin(), histories.end(), [](const auto& h) { return h.name == "cyclic_fn_constant"; });
-  plot::LinePlot cyclic{"Cyclic rotation, F_n = 5 kN: Eq. 11 against Eq. 9", "theta / theta_0", "M (N m)", {}};
+  plot::LinePlot figure{"Cyclic rotation, F_n = 5 kN: Eq. 11 against Eq. 9", "theta / theta_0", "M (N m)", {}};
   const tradeoffs::Trace simplified =
       tradeoffs::trace(microcontact::BondedContactd(scales.params), cyclic, scales.bond_strength);
   const tradeoffs::Trace nonlinear =
@@ -98,7 +98,7 @@ int main(int argc, char** argv) {
     s.points.emplace_back(theta / scales.theta0(), simplified.moment[i]);
     n.points.emplace_back(theta / scales.theta0(), nonlinear.moment[i]);
   }
-  cyclic.series = {s, n};
-  cyclic.write(dir + "/rolling_cyclic.svg");
+  figure.series = {s, n};
+  figure.write(dir + "/rolling_cyclic.svg");
   return 0;
 }

@@ -58,7 +58,7 @@ int main(int argc, char** argv) {
   for (long n = 1000; n <= max_steps; n *= 10) at.push_back(n);
   csv = tradeoffs::open_for_writing(dir + "/drift.csv");
   std::fprintf(csv, "scalar,fraction,steps,max_relative,secular\n");
-  plot::LinePlot drift{
+  plot::LinePlot figure{
       "Undamped bonded pair: energy error against step count", "log10 steps", "log10 max |E - E0| / E0", {}};
   const char* colours[] = {"#1f77b4", "#aec7e8", "#d62728", "#ff9896"};
   int c = 0;
@@ -72,9 +72,9 @@ int main(int argc, char** argv) {
         std::fprintf(csv, "%s,%g,%ld,%.4e,%.4e\n", scalar, fraction, at[i], d[i].max_relative, d[i].secular);
         s.points.emplace_back(std::log10(double(at[i])), std::log10(d[i].max_relative));
       }
-      drift.series.push_back(s);
+      figure.series.push_back(s);
     }
   std::fclose(csv);
-  drift.write(dir + "/drift.svg");
+  figure.write(dir + "/drift.svg");
   return 0;
 }

@@ -5,6 +5,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -81,10 +82,13 @@ inline void write_force_chains(const Snapshot& s, const std::string& path, doubl
   const std::array<std::pair<bool, const char*>, 2> kinds{{{true, "#1b3a8c"}, {false, "#d62728"}}};
   for (const auto& [compression, colour] : kinds) {
     svg.open_group(std::string("stroke=\"") + colour + "\" stroke-linecap=\"round\"");
+    std::map<long, std::vector<std::array<double, 4>>> by_width;  // in tenths of a pixel, as Svg writes it
     for (const auto& c : s.forces) {
       if ((c.fn > 0) != compression || std::abs(c.fn) < 0.01 * largest) continue;
-      svg.line(f.px(c.x1), f.py(c.y1), f.px(c.x2), f.py(c.y2), "", std::max(0.15, thick * std::abs(c.fn) / largest));
+      const double width = std::max(0.15, thick * std::abs(c.fn) / largest);
+      by_width[std::lround(10 * width)].push_back({f.px(c.x1), f.py(c.y1), f.px(c.x2), f.py(c.y2)});
     }
+    for (const auto& [tenths, lines] : by_width) svg.segments(lines, 0.1 * double(tenths));
     svg.close_group();
   }
   detail::draw_walls(svg, s, f);
@@ -121,19 +125,21 @@ inline void write_microcracks(const Snapshot& s, const std::string& path, double
   Svg svg(width_px + 40 + 150, f.height_px + 110);
   svg.text(width_px / 2 + 20, 22, "Microcracks at " + detail::percent(s.strain) + " % axial strain", 15, "middle");
   svg.text(width_px / 2 + 20, 40, "dots: broken bonds by failure mode", 11, "middle");
-  svg.open_group("fill=\"#e6e6e6\"");
-  for (const auto& d : s.disks) svg.circle(f.px(d.x), f.py(d.y), d.r * f.scale, "");
+  svg.open_group("stroke=\"#e6e6e6\"");
+  std::map<long, std::vector<std::pair<double, double>>> by_diameter;  // in tenths of a pixel, as Svg writes it
+  for (const auto& d : s.disks) by_diameter[std::lround(20 * d.r * f.scale)].push_back({f.px(d.x), f.py(d.y)});
+  for (const auto& [tenths, centres] : by_diameter) svg.dots(centres, 0.1 * double(tenths));
   svg.close_group();
   std::array<int, microcontact::failure_mode_count> count{};
   const double dot = std::max(1.2, 0.45 * (s.disks.empty() ? 1e-3 : s.disks.front().r) * f.scale);
   for (const auto mode :
        {microcontact::Failure::tension, microcontact::Failure::shear, microcontact::Failure::rolling}) {
-    svg.open_group(std::string("fill=\"") + mode_colour(mode) + "\"");
+    svg.open_group(std::string("stroke=\"") + mode_colour(mode) + "\"");
+    std::vector<std::pair<double, double>> centres;
     for (const auto& c : s.cracks)
-      if (c.mode == mode) {
-        svg.circle(f.px(c.x), f.py(c.y), dot, "");
-        ++count[int(mode)];
-      }
+      if (c.mode == mode) centres.emplace_back(f.px(c.x), f.py(c.y));
+    count[int(mode)] = int(centres.size());
+    svg.dots(centres, 2 * dot);
     svg.close_group();
   }
   detail::draw_walls(svg, s, f);

@@ -1,4 +1,5 @@
-/// @brief Line plots as SVG: axes with nice ticks, labels, several series and a legend, for the examples and benchmarks.
+/// @brief Line plots as SVG: axes with nice ticks, labels, several series and a legend, for the examples and
+/// benchmarks.
 #pragma once
 
 #include <algorithm>

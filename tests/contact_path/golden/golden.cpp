@@ -78,17 +78,18 @@ std::vector<std::pair<std::string, std::vector<Row>>> drive_all(const std::vecto
     for (const auto& t : names(TangentialParts::names()))
       for (const auto& r : names(RollingParts::names()))
         for (const auto& d : names(DampingParts::names()))
-          results.emplace_back(n + "/" + t + "/" + r + "/" + d, NormalParts::visit(n, [&](auto normal) {
-            return TangentialParts::visit(t, [&](auto tangential) {
-              return RollingParts::visit(r, [&](auto rolling) {
-                return DampingParts::visit(d, [&](auto damping) {
-                  return drive<ContactLaw<double, decltype(normal)::template part,
-                                          decltype(tangential)::template part, decltype(rolling)::template part,
-                                          decltype(damping)::template part>>(path, eq12);
+          results.emplace_back(
+              n + "/" + t + "/" + r + "/" + d, NormalParts::visit(n, [&](auto normal) {
+                return TangentialParts::visit(t, [&](auto tangential) {
+                  return RollingParts::visit(r, [&](auto rolling) {
+                    return DampingParts::visit(d, [&](auto damping) {
+                      return drive<
+                          ContactLaw<double, decltype(normal)::template part, decltype(tangential)::template part,
+                                     decltype(rolling)::template part, decltype(damping)::template part>>(path, eq12);
+                    });
+                  });
                 });
-              });
-            });
-          }));
+              }));
   return results;
 }
 
