@@ -47,7 +47,8 @@ class Svg {
   void segments(const std::vector<std::array<double, 4>>& lines, double stroke_width) {
     if (lines.empty()) return;
     body_ << "<path fill=\"none\" stroke-width=\"" << num(stroke_width) << "\" d=\"";
-    for (const auto& l : lines) body_ << 'M' << num(l[0]) << ' ' << num(l[1]) << ' ' << num(l[2]) << ' ' << num(l[3]);
+    for (const auto& l : lines)  // from (x1, y1) by (x2 - x1, y2 - y1): shorter than the end point
+      body_ << 'M' << num(l[0]) << ' ' << num(l[1]) << 'l' << num(l[2] - l[0]) << ' ' << num(l[3] - l[1]);
     body_ << "\"/>\n";
   }
 
