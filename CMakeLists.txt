@@ -20,7 +20,7 @@ option(MICROCONTACT_BUILD_EXAMPLES "Build the examples" ${PROJECT_IS_TOP_LEVEL})
 option(MICROCONTACT_INSTALL "Generate the install target" ${PROJECT_IS_TOP_LEVEL})
 option(MICROCONTACT_BUILD_LAMMPS "Build the LAMMPS host (examples/lammps, tests/lammps; needs Debian's liblammps-dev)" OFF)
 option(MICROCONTACT_SANITIZE "Build our own targets with AddressSanitizer and UBSan" OFF)
-option(MICROCONTACT_FUZZ "Build the libFuzzer target tests/fuzz (clang)" OFF)
+option(MICROCONTACT_FUZZ "Build the libFuzzer target tests/contact_path/fuzz (clang)" OFF)
 
 # Warnings (and sanitizers) for our own targets only, never on the public target.
 add_library(microcontact_strict INTERFACE)
@@ -60,7 +60,16 @@ if(MICROCONTACT_INSTALL)
   install(TARGETS microcontact EXPORT microcontactTargets)
   install(EXPORT microcontactTargets NAMESPACE microcontact::
           DESTINATION ${CMAKE_INSTALL_DATADIR}/cmake/microcontact)
-  configure_package_config_file(cmake/microcontactConfig.cmake.in
+  # The package's config file: Eigen first, then the exported target.
+  file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/microcontactConfig.cmake.in [=[
+@PACKAGE_INIT@
+
+include(CMakeFindDependencyMacro)
+find_dependency(Eigen3 3.4 NO_MODULE)
+include("${CMAKE_CURRENT_LIST_DIR}/microcontactTargets.cmake")
+check_required_components(microcontact)
+]=])
+  configure_package_config_file(${CMAKE_CURRENT_BINARY_DIR}/microcontactConfig.cmake.in
     ${CMAKE_CURRENT_BINARY_DIR}/microcontactConfig.cmake
     INSTALL_DESTINATION ${CMAKE_INSTALL_DATADIR}/cmake/microcontact)
   write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/microcontactConfigVersion.cmake

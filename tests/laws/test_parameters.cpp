@@ -99,7 +99,7 @@ TEST_CASE("Parameters: a parameter no chosen part reads is refused, naming those
   CHECK_THROWS_WITH(require_read(Parameter::kn, bogus), "'sideways' is not one of none|plastic|simplified|nonlinear");
 }
 
-TEST_CASE("Parameters: Eq. 12's forms are named once, and each names its own law", "[parameters][bond_strength]") {
+TEST_CASE("Parameters: Eq. 12's forms are named once, and each names its own law", "[parameters][rnb]") {
   for (const auto& [form, name] : eq12_forms) {
     CHECK(parse_eq12_form(name) == form);
     CHECK(std::string(to_string(form)) == name);
