@@ -3,8 +3,8 @@
 // Built on the reference integrator examples/dem2d (dem2d::World). What this program adds on
 // top of it, in its own headers: the Fujian-sand grading (grading.hpp), random placement
 // (placement.hpp), the box and its measurements (sample_box.hpp), the stages (preparation.hpp,
-// shearing.hpp), the outputs (report.hpp, plot.hpp, pictures.hpp, svg.hpp), progress, and what
-// keeps a run whole when it is stopped (result_set.hpp, checkpoint.hpp, interruption.hpp).
+// shearing.hpp), the outputs (report.hpp, pictures.hpp; the SVG writer and line plots of examples/plot), progress, and
+// what keeps a run whole when it is stopped (result_set.hpp, checkpoint.hpp, interruption.hpp).
 //
 // What the integrator could add for this program (worked around here):
 // - The laws are fixed when a World is made, so the frictionless radius expansion runs in a second
@@ -67,13 +67,13 @@ std::string percent_tag(double strain) {
 }
 
 void write_plots(const Shearing& sh, double initial_energy, const std::string& dir) {
-  LinePlot stress{"Deviatoric stress (Fig. 12)", "axial strain (%)", "deviatoric stress (MPa)", {}, 100, 1};
-  Series s{"sigma_1 - sigma_3", "#1b3a8c", {}};
+  plot::LinePlot stress{"Deviatoric stress (Fig. 12)", "axial strain (%)", "deviatoric stress (MPa)", {}, 100, 1};
+  plot::Series s{"sigma_1 - sigma_3", "#1b3a8c", {}};
   for (const Row& r : sh.rows) s.points.emplace_back(r.axial_strain, r.deviatoric_stress_mpa);
   stress.series.push_back(s);
   stress.write(dir + "/stress_strain.svg");
 
-  LinePlot energy{"Energy evolution (Figs. 19-20)", "axial strain (%)", "energy (J, 1 m thickness)", {}, 100, 1};
+  plot::LinePlot energy{"Energy evolution (Figs. 19-20)", "axial strain (%)", "energy (J, 1 m thickness)", {}, 100, 1};
   const std::array<std::pair<const char*, const char*>, 9> names{{{"boundary E_w", "#000000"},
                                                                   {"strain E_s", "#1f77b4"},
                                                                   {"friction E_f", "#ff7f0e"},
@@ -84,7 +84,7 @@ void write_plots(const Shearing& sh, double initial_energy, const std::string& d
                                                                   {"residual", "#7f7f7f"},
                                                                   {"E_b by Eq. 18", "#d62728"}}};
   for (std::size_t k = 0; k < names.size(); ++k) {
-    Series e{names[k].first, names[k].second, {}, k == 8 ? "6,4" : ""};
+    plot::Series e{names[k].first, names[k].second, {}, k == 8 ? "6,4" : ""};
     for (const Row& r : sh.rows) {
       const double v[9] = {r.e_boundary,
                            r.e_strain,
@@ -101,13 +101,13 @@ void write_plots(const Shearing& sh, double initial_energy, const std::string& d
   }
   energy.write(dir + "/energy.svg");
 
-  LinePlot cracks{"Microcracks (Fig. 16)", "axial strain (%)", "number of microcracks", {}, 100, 1};
+  plot::LinePlot cracks{"Microcracks (Fig. 16)", "axial strain (%)", "number of microcracks", {}, 100, 1};
   const std::array<std::pair<mc::Failure, const char*>, 4> modes{{{mc::Failure::none, "#000000"},
                                                                   {mc::Failure::tension, nullptr},
                                                                   {mc::Failure::shear, nullptr},
                                                                   {mc::Failure::rolling, nullptr}}};
   for (const auto& [mode, colour] : modes) {
-    Series c{mode == mc::Failure::none ? "all" : mc::to_string(mode), colour ? colour : mode_colour(mode), {}};
+    plot::Series c{mode == mc::Failure::none ? "all" : mc::to_string(mode), colour ? colour : mode_colour(mode), {}};
     for (std::size_t i = 0; i < sh.rows.size(); ++i)
       c.points.emplace_back(sh.rows[i].axial_strain, mode == mc::Failure::none
                                                          ? double(sh.rows[i].microcracks)

@@ -16,9 +16,6 @@
 namespace biaxial {
 
 // The pictures here and the line plots of main.cpp are drawn with examples/plot, which the benchmarks share.
-using plot::LinePlot;
-using plot::Series;
-using plot::Svg;
 
 /// What the pictures need of the scene at one instant, in m and N.
 struct Snapshot {
@@ -53,7 +50,7 @@ inline Frame frame_for(const Snapshot& s, double width_px) {
   return {s.left, s.bottom, scale, 20, 50, (s.top - s.bottom) * scale};
 }
 
-inline void draw_walls(Svg& svg, const Snapshot& s, const Frame& f) {
+inline void draw_walls(plot::Svg& svg, const Snapshot& s, const Frame& f) {
   svg.rect(f.px(s.left), f.py(s.top), (s.right - s.left) * f.scale, (s.top - s.bottom) * f.scale, "none", "#333", 3);
 }
 
@@ -70,7 +67,7 @@ inline std::string percent(double strain) {
 inline void write_force_chains(const Snapshot& s, const std::string& path, double width_px = 320) {
   const auto f = detail::frame_for(s, width_px);
   const double legend = 60;
-  Svg svg(width_px + 40 + 150, f.height_px + 50 + legend);
+  plot::Svg svg(width_px + 40 + 150, f.height_px + 50 + legend);
   double largest = 0;
   for (const auto& c : s.forces) largest = std::max(largest, std::abs(c.fn));
   double mean_r = 0;
@@ -82,7 +79,7 @@ inline void write_force_chains(const Snapshot& s, const std::string& path, doubl
   const std::array<std::pair<bool, const char*>, 2> kinds{{{true, "#1b3a8c"}, {false, "#d62728"}}};
   for (const auto& [compression, colour] : kinds) {
     svg.open_group(std::string("stroke=\"") + colour + "\" stroke-linecap=\"round\"");
-    std::map<long, std::vector<std::array<double, 4>>> by_width;  // in tenths of a pixel, as Svg writes it
+    std::map<long, std::vector<std::array<double, 4>>> by_width;  // in tenths of a pixel, as plot::Svg writes it
     for (const auto& c : s.forces) {
       if ((c.fn > 0) != compression || std::abs(c.fn) < 0.01 * largest) continue;
       const double width = std::max(0.15, thick * std::abs(c.fn) / largest);
@@ -122,11 +119,11 @@ inline const char* mode_colour(microcontact::Failure m) {
 /// coloured by failure mode, with a legend that counts each mode.
 inline void write_microcracks(const Snapshot& s, const std::string& path, double width_px = 320) {
   const auto f = detail::frame_for(s, width_px);
-  Svg svg(width_px + 40 + 150, f.height_px + 110);
+  plot::Svg svg(width_px + 40 + 150, f.height_px + 110);
   svg.text(width_px / 2 + 20, 22, "Microcracks at " + detail::percent(s.strain) + " % axial strain", 15, "middle");
   svg.text(width_px / 2 + 20, 40, "dots: broken bonds by failure mode", 11, "middle");
   svg.open_group("stroke=\"#e6e6e6\"");
-  std::map<long, std::vector<std::pair<double, double>>> by_diameter;  // in tenths of a pixel, as Svg writes it
+  std::map<long, std::vector<std::pair<double, double>>> by_diameter;  // in tenths of a pixel, as plot::Svg writes it
   for (const auto& d : s.disks) by_diameter[std::lround(20 * d.r * f.scale)].push_back({f.px(d.x), f.py(d.y)});
   for (const auto& [tenths, centres] : by_diameter) svg.dots(centres, 0.1 * double(tenths));
   svg.close_group();

@@ -3,7 +3,7 @@
 # install-deps.sh) as a shared library with only the packages the plugin needs (GRANULAR, PLUGIN) and MPI, and
 # installs it in DIR/install (bin/lmp, lib/liblammps.so, include/lammps, lib/cmake/LAMMPS). A second call with
 # the same version and options does nothing (DIR/install/stamp). Build tools: cmake, ninja-build, g++,
-# libopenmpi-dev (cmake/install-debian-deps.sh). About 7 minutes on 2 cores.
+# libopenmpi-dev (examples/install-debian-deps.sh). About 7 minutes on 2 cores.
 set -euo pipefail
 dir=$(mkdir -p "$1" && cd "$1" && pwd)
 jobs=${JOBS:-$(nproc)}

@@ -9,10 +9,12 @@ when a check fails (docs/lammps.md, "What is tested").
   not judged: there LAMMPS holds more stress than examples/biaxial on every sample measured (docs/lammps.md).
 - Same sample: up to the first bond break (in either run) the LAMMPS curve follows the first reference within
   SAME_SAMPLE times its largest stress there, and the two peaks agree within PEAK."""
-import bisect
-import csv
+import os
 import statistics
 import sys
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "examples", "plot"))
+import plot  # noqa: E402  (the examples' CSV tables and interpolation)
 
 STRAINS = [0.005, 0.01]
 WINDOWS = [(0.02, 0.05), (0.05, 0.10)]
@@ -23,21 +25,24 @@ PEAK = 0.03  # measured 1.2 %
 
 
 def load(path):
-    with open(path) as f:  # examples/biaxial's table starts with a "# run_id" line
-        rows = [{k: float(v) for k, v in r.items()} for r in csv.DictReader(l for l in f if not l.startswith("#"))]
+    """The table's rows, as dicts of the columns (plot.read_table skips examples/biaxial's "# run_id" line)."""
+    try:
+        table = plot.read_table(path)
+    except ValueError as e:
+        sys.exit(str(e))
+    rows = [dict(zip(table, values)) for values in zip(*table.values())]
     if len(rows) < 2:
         sys.exit(f"{path}: fewer than two rows")
     return rows
 
 
 def at(rows, strain, key="deviatoric_stress_mpa"):
-    """The column `key` at `strain`, linear between the rows; None beyond the curve."""
+    """The column `key` at `strain`, linear between the rows; None beyond the curve (plot.interpolate would hold
+    the end values there)."""
     xs = [r["axial_strain"] for r in rows]
     if strain < xs[0] or strain > xs[-1]:
         return None
-    i = min(max(bisect.bisect_left(xs, strain), 1), len(xs) - 1)
-    x0, x1, y0, y1 = xs[i - 1], xs[i], rows[i - 1][key], rows[i][key]
-    return y0 + (y1 - y0) * (strain - x0) / (x1 - x0)
+    return plot.interpolate(xs, [r[key] for r in rows], strain)
 
 
 def window(rows, low, high, points=100):
