@@ -1,7 +1,6 @@
 // Per-contact update cost of each composition of parts, on a batch of 1e5 contacts in the
 // steady state of a quasi-static DEM step (docs/performance.md, "Per-contact update cost").
 // Names: BM_contact/<composition>/<scalar>[/grouped]/<contacts> and the same for BM_handwritten/minimal;
-// full_batch is full through microcontact::update_batch (bench/contact_batch.hpp's batch, bonded first);
 // scalar double or float; contacts 100000 (the targets) or 10000, shuffled, or grouped by bond.
 #include <benchmark/benchmark.h>
 
@@ -15,7 +14,6 @@
 
 #include "contact_batch.hpp"
 #include "handwritten_minimal.hpp"
-#include "microcontact/batch.hpp"
 #include "microcontact/contact_law.hpp"
 
 namespace microcontact::bench {
@@ -63,25 +61,7 @@ template <class Law, class Ledger>
   ledger = local;
 }
 
-/// The same step through microcontact::update_batch: the bonded contacts first, then the others.
 template <class Law, class Ledger>
-[[gnu::noinline]] void sweep_batch(const Law& law, const StepIncrements<typename Law::Scalar>& steps,
-                                   const StepContext<typename Law::Scalar>& context, std::size_t n,
-                                   std::vector<typename Law::State>& states,
-                                   std::vector<Response<typename Law::Scalar>>& out, Ledger& ledger) {
-  constexpr bool dashpots = Law::DampingPart::present;
-  update_batch(
-      law, n, states.data(), [&steps](std::size_t i) { return steps.template at<dashpots>(i); },
-      [&out](std::size_t i, const Response<typename Law::Scalar>& r) {
-        out[i].fn = r.fn;
-        out[i].fs = r.fs;
-        out[i].m = r.m;
-        out[i].broke = r.broke;
-      },
-      context, ledger);
-}
-
-template <class Law, class Ledger, bool Batched = false>
 void BM_law(benchmark::State& bm, bool grouped) {
   using T = typename Law::Scalar;
   const std::size_t n = std::min(std::size_t(bm.range(0)), shared_batch<T>(0, false).size());  // the first n
@@ -96,10 +76,7 @@ void BM_law(benchmark::State& bm, bool grouped) {
   Ledger ledger{};
   int phase = 0;
   for (auto _ : bm) {
-    if constexpr (Batched)
-      sweep_batch(law, batch.steps[phase], batch.context, n, states, out, ledger);
-    else
-      sweep(law, batch.steps[phase], batch.context, n, states, out, ledger);
+    sweep(law, batch.steps[phase], batch.context, n, states, out, ledger);
     benchmark::DoNotOptimize(out.data());
     benchmark::ClobberMemory();
     phase ^= 1;
@@ -126,11 +103,11 @@ void BM_law(benchmark::State& bm, bool grouped) {
 
 /// Registers <name>/<scalar>/<contacts>, the contacts in shuffled order: 1e5 (the targets; several MB,
 /// beyond L2) and 1e4 (within L2); and <name>/<scalar>/grouped/<contacts>: 1e5 grouped by bond.
-template <class Law, class Ledger, bool Batched = false>
+template <class Law, class Ledger>
 void add(const std::string& name, const char* scalar) {
   const std::string full = name + "/" + scalar;
-  benchmark::RegisterBenchmark(full.c_str(), &BM_law<Law, Ledger, Batched>, false)->Arg(100000)->Arg(10000);
-  benchmark::RegisterBenchmark((full + "/grouped").c_str(), &BM_law<Law, Ledger, Batched>, true)->Arg(100000);
+  benchmark::RegisterBenchmark(full.c_str(), &BM_law<Law, Ledger>, false)->Arg(100000)->Arg(10000);
+  benchmark::RegisterBenchmark((full + "/grouped").c_str(), &BM_law<Law, Ledger>, true)->Arg(100000);
 }
 
 /// The compositions: minimal (against the hand-written floor), full with and without the ledger, nonlinear and
@@ -144,8 +121,6 @@ void add_all(const char* scalar) {
                                                                                      scalar);
   add<ContactLaw<T, BondedNormal, BondedTangential, SimplifiedRolling>, NullLedger>("BM_contact/full_noledger", scalar);
   add<ContactLaw<T, BondedNormal, BondedTangential, SimplifiedRolling>, EnergyLedger<T>>("BM_contact/full", scalar);
-  add<ContactLaw<T, BondedNormal, BondedTangential, SimplifiedRolling>, EnergyLedger<T>, true>("BM_contact/full_batch",
-                                                                                               scalar);
   add<ContactLaw<T, BondedNormal, BondedTangential, NonlinearRolling>, EnergyLedger<T>>("BM_contact/nonlinear", scalar);
   add<ContactLaw<T, BondedNormal, BondedTangential, SimplifiedRolling, ViscousDamping>, EnergyLedger<T>>(
       "BM_contact/full_damped", scalar);

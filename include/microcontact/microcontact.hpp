@@ -1,7 +1,6 @@
 /// @brief Umbrella header: the whole library (docs/README.md).
 #pragma once
 
-#include "microcontact/batch.hpp"
 #include "microcontact/bond_strength.hpp"
 #include "microcontact/check.hpp"
 #include "microcontact/contact_law.hpp"

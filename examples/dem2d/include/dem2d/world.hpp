@@ -17,7 +17,6 @@
 #include "dem2d/microcrack.hpp"
 #include "dem2d/particles.hpp"
 #include "dem2d/wall.hpp"
-#include "microcontact/batch.hpp"
 #include "microcontact/contact_law.hpp"
 #include "microcontact/error.hpp"
 #include "microcontact/kinematics.hpp"
@@ -235,12 +234,10 @@ class World {
   struct Loads {
     microcontact::PairLoad<T> total, dashpot;
   };
-  /// Updates one contact and records a break; returns its loads (the caller applies them).
+  /// Updates one contact, records a break, and applies its loads to disk i (the caller does body j).
   template <class Law>
-  Loads respond(const Law& law, typename Law::State& s, const microcontact::ContactGeometry<T>& g, std::size_t i,
-                std::size_t j, bool wall, Ledger& ledger);
-  /// Adds a wall contact's loads to disk i.
-  void load_disk(const Loads& loads, std::size_t i);
+  Loads apply(const Law& law, typename Law::State& s, const microcontact::ContactGeometry<T>& g, std::size_t i,
+              std::size_t j, bool wall);
   void rebuild();
   void pair_forces();
   void wall_forces();
@@ -261,8 +258,6 @@ class World {
 
   CellList<T> cells_;
   std::vector<Pair> candidates_, wall_candidates_;
-  /// per disk-disk contact: its loads of this step, and the dashpots' share of them (tally_dashpots)
-  std::vector<microcontact::PairLoad<T>> pair_loads_, pair_dashpot_loads_;
   ContactList<PairState> pairs_;
   ContactList<WallState> wall_contacts_;
   std::vector<T> x0_, y0_;               ///< positions at the last rebuild
@@ -310,84 +305,51 @@ void World<P, W, L>::rebuild() {
 
 template <class P, class W, class L>
 template <class Law>
-typename World<P, W, L>::Loads World<P, W, L>::respond(const Law& law, typename Law::State& s,
-                                                       const microcontact::ContactGeometry<T>& g, std::size_t i,
-                                                       std::size_t j, bool wall, L& ledger) {
-  const microcontact::Response<T> r = law.update(s, g.increment, context_, ledger);
+typename World<P, W, L>::Loads World<P, W, L>::apply(const Law& law, typename Law::State& s,
+                                                     const microcontact::ContactGeometry<T>& g, std::size_t i,
+                                                     std::size_t j, bool wall) {
+  Particles<T>& p = particles_;
+  const microcontact::Response<T> r = law.update(s, g.increment, context_, ledger_);
   if (r.broke != microcontact::Failure::none) {
     ++failures_[int(r.broke)];
-    const Vector2<T> at = Vector2<T>(particles_.x[i], particles_.y[i]) + g.normal * g.arm_i;  // the contact point
+    const Vector2<T> at = Vector2<T>(p.x[i], p.y[i]) + g.normal * g.arm_i;  // the contact point
     cracks_.push_back({at.x(), at.y(), r.broke, steps_, std::uint32_t(i), std::uint32_t(j), wall, true});
   }
   Loads loads;
   loads.total = microcontact::pair_load(g, r);
+  p.fx[i] += loads.total.force_i.x();
+  p.fy[i] += loads.total.force_i.y();
+  p.torque[i] += loads.total.torque_i;
   if constexpr (tally_dashpots) {
     if constexpr (Law::DampingPart::present) {
       const microcontact::Response<T> dashpot{r.fn - law.normal_force(s), r.fs - law.shear_force(s), T(0),
                                               microcontact::Failure::none};
       loads.dashpot = microcontact::pair_load(g, dashpot);
+      dashpot_fx_[i] += loads.dashpot.force_i.x();
+      dashpot_fy_[i] += loads.dashpot.force_i.y();
+      dashpot_torque_[i] += loads.dashpot.torque_i;
     }
   }
   return loads;
 }
 
-template <class P, class W, class L>
-void World<P, W, L>::load_disk(const Loads& loads, std::size_t i) {
-  Particles<T>& p = particles_;
-  p.fx[i] += loads.total.force_i.x();
-  p.fy[i] += loads.total.force_i.y();
-  p.torque[i] += loads.total.torque_i;
-  if constexpr (tally_dashpots) {
-    dashpot_fx_[i] += loads.dashpot.force_i.x();
-    dashpot_fy_[i] += loads.dashpot.force_i.y();
-    dashpot_torque_[i] += loads.dashpot.torque_i;
-  }
-}
-
-// The hot loop, in two passes. The laws run chunk by chunk over the bonded contacts first, then the others, so
-// that the law's bond branch is predictable; each group keeps the order of the contact list, and so do
-// the breaks and the ledger's sums (only unbonded contacts slip, only bonded ones break). The loads are
-// then added to the disks in the order of the contact list: every disk sums the same terms in the same
-// order as a single pass would (docs/integrator.md). `flatten` inlines the kinematics and the law.
+// The hot loop: `flatten` inlines the kinematics and the law into it (GCC and Clang).
 template <class P, class W, class L>
 DEM2D_FLATTEN void World<P, W, L>::pair_forces() {
   Particles<T>& p = particles_;
-  auto& contacts = pairs_.contacts();
-  const std::size_t n = contacts.size();
   const T dt = context_.dt;
-  constexpr bool dashpots = tally_dashpots && P::DampingPart::present;
-  pair_loads_.resize(n);
-  if constexpr (dashpots) pair_dashpot_loads_.resize(n);
-  L ledger = ledger_;  // a local copy: the sums stay in registers
-  const auto bonded = [&contacts](std::size_t k) { return P::bonded(contacts[k].state); };
-  microcontact::visit_bonded_first(n, bonded, [&](std::size_t k) {
-    auto& c = contacts[k];
+  for (auto& c : pairs_.contacts()) {
     const std::size_t i = c.i, j = c.j;
     const T dx = p.x[j] - p.x[i], dy = p.y[j] - p.y[i], reach = p.radius[i] + p.radius[j];
-    Loads loads;  // an idle contact adds +0: leaves every sum as it is
-    if (dx * dx + dy * dy < reach * reach || !idle(pair_law_, c.state))
-      loads = respond(pair_law_, c.state, microcontact::disk_disk(disk(i), disk(j), dt), i, j, false, ledger);
-    pair_loads_[k] = loads.total;
-    if constexpr (dashpots) pair_dashpot_loads_[k] = loads.dashpot;
-  });
-  ledger_ = ledger;
-  for (std::size_t k = 0; k < n; ++k) {
-    const std::size_t i = contacts[k].i, j = contacts[k].j;
-    const microcontact::PairLoad<T>& f = pair_loads_[k];
-    p.fx[i] += f.force_i.x();
-    p.fy[i] += f.force_i.y();
-    p.torque[i] += f.torque_i;
-    p.fx[j] -= f.force_i.x();
-    p.fy[j] -= f.force_i.y();
-    p.torque[j] += f.torque_j;
-    if constexpr (dashpots) {
-      const microcontact::PairLoad<T>& d = pair_dashpot_loads_[k];
-      dashpot_fx_[i] += d.force_i.x();
-      dashpot_fy_[i] += d.force_i.y();
-      dashpot_torque_[i] += d.torque_i;
-      dashpot_fx_[j] -= d.force_i.x();
-      dashpot_fy_[j] -= d.force_i.y();
-      dashpot_torque_[j] += d.torque_j;
+    if (dx * dx + dy * dy >= reach * reach && idle(pair_law_, c.state)) continue;
+    const Loads loads = apply(pair_law_, c.state, microcontact::disk_disk(disk(i), disk(j), dt), i, j, false);
+    p.fx[j] -= loads.total.force_i.x();
+    p.fy[j] -= loads.total.force_i.y();
+    p.torque[j] += loads.total.torque_j;
+    if constexpr (tally_dashpots && P::DampingPart::present) {
+      dashpot_fx_[j] -= loads.dashpot.force_i.x();
+      dashpot_fy_[j] -= loads.dashpot.force_i.y();
+      dashpot_torque_[j] += loads.dashpot.torque_j;
     }
   }
 }
@@ -402,8 +364,7 @@ void World<P, W, L>::wall_forces() {
     const T gap = (Vector2<T>(p.x[i], p.y[i]) - wall.point).dot(wall.normal);
     if (gap >= p.radius[i] && idle(wall_law_, c.state)) continue;
     const microcontact::ContactGeometry<T> g = microcontact::disk_wall(disk(i), wall.kinematic(moved_velocity_[w]), dt);
-    const Loads loads = respond(wall_law_, c.state, g, i, w, true, ledger_);
-    load_disk(loads, i);
+    const Loads loads = apply(wall_law_, c.state, g, i, w, true);
     wall.force -= loads.total.force_i;
     if constexpr (W::DampingPart::present) {
       const microcontact::Response<T> spring{wall_law_.normal_force(c.state), wall_law_.shear_force(c.state),
