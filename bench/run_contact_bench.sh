@@ -7,7 +7,9 @@
 # BENCH_REPETITIONS (default 20), BENCH_MIN_TIME (seconds per repetition, default 0.05): many short
 # repetitions give steadier medians than a few long ones on a busy machine. BENCH_CSV=FILE prints the
 # table of an earlier run's CSV output instead of running (BUILD_DIR then only names the compiler).
-# What did not run (say, under --benchmark_filter) is n/a in the tables.
+# What did not run (say, under --benchmark_filter) is n/a in the tables. BENCH_OUT=DIR also writes the
+# tables to DIR/contact_bench.md and the targets' rows to DIR/contact_bench.targets.md, the parts of
+# docs/performance.md that bench/performance_page.py puts in (bench/regenerate.sh).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${1:-${TMPDIR:-/tmp}/microcontact-bench}
@@ -34,11 +36,14 @@ else
   csv=$BENCH_CSV  # print the table of an earlier run
 fi
 
+report() {
+echo '```'
 echo "machine: $(lscpu | sed -n 's/^Model name: *//p'), $(nproc) cores; $(grep -m1 '^Load Average' "$csv")"
 echo "compiler: $(sed -n 's/^CMAKE_CXX_COMPILER:[A-Z]*=//p' "$build/CMakeCache.txt") ($("$(sed -n 's/^CMAKE_CXX_COMPILER:[A-Z]*=//p' "$build/CMakeCache.txt")" --version | head -n 1)), -O3 -DNDEBUG (CMAKE_BUILD_TYPE=Release), no -march"
 echo "medians of $repetitions repetitions, ns per contact update; ratio = time / BM_handwritten/minimal, same scalar and batch"
+echo '```'
 echo
-awk -F, '
+awk -F, -v targets="${BENCH_OUT:+$BENCH_OUT/contact_bench.targets.md}" '
   function unquote(s) { gsub(/"/, "", s); return s }
   # What did not run (a --benchmark_filter, a failed benchmark) is n/a, never a number or a "yes".
   function ns_of(k) { return (k in ns) ? sprintf("%.2f", ns[k]) : "n/a" }
@@ -101,4 +106,28 @@ awk -F, '
       printf "| %s: `minimal` / `BM_handwritten/minimal` <= 1.05 | %s | %s | %s | %s |\n", scalars[s], a, met(a, 1.05), b,
              met(b, 1.05)
     }
+    a = ratio("full/double/100000", "handwritten/double/100000"); b = ratio("full/double/10000", "handwritten/double/10000")
+    printf "| `full` / `BM_handwritten/minimal`, double: <= 2.5 (1e5), <= 1.5 (1e4, shuffled) | %s | %s | %s (1e4) | %s |\n",
+           a, met(a, 2.5), b, met(b, 1.5)
+    if (targets == "") exit
+    section = "[per-contact cost](#per-contact-update-cost)"
+    a = ns_of("full/double/100000"); g = ns_of("full/double/g100000")
+    printf "| `BM_contact/full/double`, 1e5 shuffled contacts: <= 4 ns per contact | %s ns (%s ns grouped by bond) | %s | %s |\n",
+           a, g, met(a, 4), section > targets
+    a = ratio("full/double/100000", "full_noledger/double/100000"); b = ratio("full/float/100000", "full_noledger/float/100000")
+    printf "| the ledger: `full` / `full_noledger` <= 1.15 (1e5 shuffled) | %s double, %s float | %s | %s |\n", a, b,
+           (met(a, 1.15) == "yes" && met(b, 1.15) == "yes") ? "yes" : "no", section > targets
+    a = ratio("minimal/double/100000", "handwritten/double/100000"); b = ratio("minimal/float/100000", "handwritten/float/100000")
+    printf "| `BM_contact/minimal` within 5 %% of `BM_handwritten/minimal` (1e5 shuffled) | %s double, %s float | %s | %s |\n",
+           a, b, (met(a, 1.05) == "yes" && met(b, 1.05) == "yes") ? "yes" : "no", section > targets
+    a = ratio("full/double/100000", "handwritten/double/100000"); b = ratio("full/double/10000", "handwritten/double/10000")
+    printf "| `BM_contact/full` / the floor, double: <= 2.5 on 1e5 shuffled, <= 1.5 on 1e4 | %s, %s | %s | %s |\n", a, b,
+           (met(a, 2.5) == "yes" && met(b, 1.5) == "yes") ? "yes" : "no", section > targets
   }' "$csv"
+}
+if [[ -n ${BENCH_OUT:-} ]]; then
+  mkdir -p "$BENCH_OUT"
+  report | tee "$BENCH_OUT/contact_bench.md"
+else
+  report
+fi
