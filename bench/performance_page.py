@@ -3,19 +3,27 @@
 in from the files the benchmarks wrote under docs/img/performance/ (bench/regenerate.sh runs them all).
 
 usage: performance_page.py [--check]
-  <!-- include NAME --> on a line of its own is replaced by docs/img/performance/NAME.md;
-  <!-- targets --> by one table of every docs/img/performance/*.targets.md row, in the order of the includes.
+  <!-- include PATH --> on a line of its own is replaced by docs/img/PATH.md, which a benchmark wrote;
+  <!-- targets --> by the rows of each included PATH's PATH.targets.md, in the order of the includes, under one
+  header (the template's rows that follow it continue the table). Then the numbers of the default biaxial run are
+  filled in from docs/img/biaxial/summary.json (examples/biaxial/fill_docs.py).
 --check: exit 1 (naming the first difference) unless docs/performance.md is what this would write."""
+import csv
 import difflib
+import json
 import os
+import statistics
 import re
 import sys
 
 ROOT = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
 TEMPLATE = os.path.join(ROOT, "bench", "performance_page.md.in")
-PARTS = os.path.join(ROOT, "docs", "img", "performance")
+PARTS = os.path.join(ROOT, "docs", "img")
+SUMMARY = os.path.join(ROOT, "docs", "img", "biaxial", "summary.json")
 PAGE = os.path.join(ROOT, "docs", "performance.md")
-INCLUDE = re.compile(r"^<!-- include ([a-z0-9_]+) -->$")
+INCLUDE = re.compile(r"^<!-- include ([a-z0-9_]+/[a-z0-9_]+) -->$")
+sys.path.insert(0, os.path.join(ROOT, "examples", "biaxial"))
+import fill_docs  # noqa: E402  (the default run's numbers)
 
 
 def read(path):
@@ -25,6 +33,31 @@ def read(path):
     except OSError as e:
         sys.exit(f"performance_page.py: cannot read {os.path.relpath(path, ROOT)}: {e.strerror} "
                  "(bench/regenerate.sh writes it)")
+
+
+def biaxial_rows():
+    """The default run's targets, from its summary.json, and dem2d's side by side with 3957a02 (its CSV)."""
+    with open(SUMMARY, encoding="utf-8") as f:
+        run = json.load(f)
+    link = "[biaxial.md](biaxial.md#results-of-the-default-run)"
+    yes = lambda ok: "yes" if ok else "no"
+    rows = [f"| biaxial default run ({run['particles']} disks kept of {run['particles_generated']}): <= 5 min wall, "
+            f"generation included | {run['wall_seconds']:.1f} s | {yes(run['wall_seconds'] <= 300)} | {link} |",
+            f"| biaxial shearing stage: <= 60 ns per particle per step | {run['ns_per_particle_step']:.1f} ns (wall, "
+            f"one core) | {yes(run['ns_per_particle_step'] <= 60)} | {link} |",
+            f"| biaxial energy residual: <= 1 % at 15 % strain | {run['energy_residual_relative']:.1e} | "
+            f"{yes(run['energy_residual_relative'] <= 0.01)} | {link} |",
+            f"| biaxial peak resident memory | {run['peak_rss_mb']:.1f} MB; no allocation per step | reported | {link} |"]
+    side = os.path.join(PARTS, "performance", "dem2d_side_by_side.csv")
+    if os.path.exists(side):
+        with open(side, encoding="utf-8") as f:
+            table = list(csv.DictReader(f))
+        median = lambda build: statistics.median(float(r["ns_per_particle_step"]) for r in table if r["build"] == build)
+        ratio = median("3957a02") / median("this tree")
+        rows.append(f"| dem2d: >= 1.8 x faster per particle per step than 3957a02 (the default run's first 2 %) | "
+                    f"{ratio:.2f} x (medians of {len(table) // 2} interleaved runs each) | {yes(ratio >= 1.8)} | "
+                    "[dem2d](#side-by-side-with-3957a02) |")
+    return rows
 
 
 def page():
@@ -41,11 +74,17 @@ def page():
                 path = os.path.join(PARTS, name + ".targets.md")
                 if os.path.exists(path):
                     rows += [r for r in read(path).splitlines() if r.startswith("|")]
-            out.append("| target | measured | met | section |\n|---|---|---|---|\n" + "\n".join(rows))
+            out.append("\n".join(["| target | measured | met | section |", "|---|---|---|---|"] + rows + biaxial_rows()))
         else:
             out.append(line)
-    return "<!-- Written by bench/performance_page.py from bench/performance_page.md.in and docs/img/performance/: " \
-           "edit those, not this file. -->\n" + "\n".join(out) + "\n"
+    text = "<!-- Written by bench/performance_page.py from bench/performance_page.md.in and the benchmarks' files " \
+           "under docs/img: edit those, not this file. -->\n" + "\n".join(out) + "\n"
+    with open(SUMMARY, encoding="utf-8") as f:
+        summary = json.load(f)
+    try:
+        return fill_docs.fill(summary, text, "docs/performance.md")
+    except fill_docs.FillError as e:
+        sys.exit(f"performance_page.py: {e}")
 
 
 def main():

@@ -35,6 +35,8 @@ set -x
 "${pin[@]}" "$bin/impact_tradeoffs" "${flags[@]}" "$out" >&2
 "${pin[@]}" "$bin/stability_sweep" "$out" "$drift_steps" >&2
 set +x
+# The tables of docs/performance.md's "Run time against error" (bench/performance_page.py puts them in).
+python3 "$root/bench/tradeoffs/tables.py" "$out" "$out"
 for f in "$out"/*.csv; do
   echo "== $(basename "$f")"
   column -s, -t <"$f"
