@@ -252,7 +252,7 @@ int run(const Options& o) {
   wall_parameters.kn = p.kn;
   dem2d::Settings<T> settings;
   settings.local_damping = T(o.damping);
-  using WallLaw = dem2d::FrictionlessWall<T>;
+  using WallLaw = microcontact::FrictionlessContact<T>;
   const Law law = make_law<Law>(p, o);  // before the wall's law, which reads the same K_n
   dem2d::World<Law, WallLaw, Ledger> world(law, WallLaw(wall_parameters), settings);
   const bool resuming = !o.resume.empty();

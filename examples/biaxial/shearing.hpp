@@ -184,7 +184,7 @@ Shearing shear(World& world, const Options& o, double d_mean, double density, St
     const T rnb = strength(T(strain));
     out.rnb_min = std::min(out.rnb_min, double(rnb));
     out.rnb_max = std::max(out.rnb_max, double(rnb));
-    world.set_bond_strength(rnb);
+    world.set_rnb(rnb);
     world.step();
     ++out.steps;
     progress.update(double(out.steps) / double(expected), out.steps, strain);

@@ -19,7 +19,7 @@ namespace {
 namespace mc = microcontact;
 /// The wall contact: Eq. 1's linear spring, frictionless, no rolling resistance. A total spring: its state is the
 /// present overlap only, so each step starts from a fresh state and the fix keeps no contact history.
-using WallLaw = mc::ContactLaw<double, mc::LinearNormal, mc::NoTangential>;
+using WallLaw = mc::FrictionlessContact<double>;
 
 const char* const wall_names[FixMicrocontactWall::walls] = {"xlo", "xhi", "ylo", "yhi"};
 int axis(int w) { return w / 2; }                ///< 0: x, 1: y

@@ -24,8 +24,8 @@ Result run(const microcontact::Parameters<double>& p) {
   dem2d::Settings<double> s;
   s.local_damping = 0;
   s.safety = 0.05;
-  dem2d::World<Law, dem2d::FrictionlessWall<double>, microcontact::EnergyLedger<double>> world{
-      Law(p), dem2d::FrictionlessWall<double>(p), s};
+  dem2d::World<Law, microcontact::FrictionlessContact<double>, microcontact::EnergyLedger<double>> world{
+      Law(p), microcontact::FrictionlessContact<double>(p), s};
   world.add_disk(0, 0, radius, density);
   world.add_disk(2 * radius + 1e-5, 0, radius, density);
   auto& d = world.particles();

@@ -32,10 +32,11 @@ void operator delete[](void* p, const std::nothrow_t&) noexcept { std::free(p); 
 
 TEST_CASE("The time loop allocates nothing once its buffers have grown", "[performance]") {
   using Law = microcontact::BondedContactd;
-  dem2d::World<Law, dem2d::FrictionlessWall<double>, microcontact::EnergyLedger<double>> world{
-      Law(microcontact::Parameters<double>{}), dem2d::FrictionlessWall<double>(microcontact::Parameters<double>{})};
+  dem2d::World<Law, microcontact::FrictionlessContact<double>, microcontact::EnergyLedger<double>> world{
+      Law(microcontact::Parameters<double>{}),
+      microcontact::FrictionlessContact<double>(microcontact::Parameters<double>{})};
   packing::fill(world, 8, 3);
-  world.set_bond_strength(1e4);
+  world.set_rnb(1e4);
   world.walls()[packing::top].velocity = {0, -0.2};
   world.walls()[packing::right].velocity = {-0.2, 0};
   world.run(20000);  // warm-up: the lists grow while the packing closes

@@ -9,16 +9,16 @@ using Catch::Matchers::WithinRel;
 
 namespace {
 constexpr double radius = 1e-3, density = 2650;
-using World = dem2d::World<BondedContactd, dem2d::FrictionlessWall<double>, EnergyLedger<double>>;
+using World = dem2d::World<BondedContactd, microcontact::FrictionlessContact<double>, EnergyLedger<double>>;
 
 World bonded_pair(const Parameters<double>& p, double rnb, double skin = 0) {
   dem2d::Settings<double> s;
   s.local_damping = 0;
   s.skin = skin;
-  World world{BondedContactd(p), dem2d::FrictionlessWall<double>(p), s};
+  World world{BondedContactd(p), microcontact::FrictionlessContact<double>(p), s};
   world.add_disk(0, 0, radius, density);
   world.add_disk(2 * radius, 0, radius, density);  // touching: overlap 0
-  world.set_bond_strength(rnb);
+  world.set_rnb(rnb);
   return world;
 }
 }  // namespace

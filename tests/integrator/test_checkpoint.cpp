@@ -12,20 +12,20 @@
 namespace {
 using Law = microcontact::BondedContactd;
 using Ledger = microcontact::EnergyLedger<double>;
-using World = dem2d::World<Law, dem2d::FrictionlessWall<double>, Ledger>;
+using World = dem2d::World<Law, microcontact::FrictionlessContact<double>, Ledger>;
 constexpr std::array<char, 8> magic{'D', 'E', 'M', '2', 'D', 'T', 'S', 'T'};
 
 World make_world() {
   microcontact::Parameters<double> p;
   p.width = 1e-3;
-  return World{Law(p), dem2d::FrictionlessWall<double>(microcontact::Parameters<double>{})};
+  return World{Law(p), microcontact::FrictionlessContact<double>(microcontact::Parameters<double>{})};
 }
 
 /// A bonded packing squeezed by a moving platen and a servo wall, so that bonds break and lists rebuild.
 World squeezed() {
   World world = make_world();
   packing::fill(world, 8, 5);
-  world.set_bond_strength(0.01);
+  world.set_rnb(0.01);
   world.walls()[packing::top].velocity = {0, -0.5};
   world.walls()[packing::right].servo = {true, 2e5, 0.5, 0.1};
   world.run(3000);
@@ -122,8 +122,9 @@ TEST_CASE("A truncated, foreign, damaged or other-build checkpoint is refused wi
   save(world, path);
   {
     using Float = microcontact::BondedContactf;
-    dem2d::World<Float, dem2d::FrictionlessWall<float>, Ledger> w{
-        Float(microcontact::Parameters<float>{}), dem2d::FrictionlessWall<float>(microcontact::Parameters<float>{})};
+    dem2d::World<Float, microcontact::FrictionlessContact<float>, Ledger> w{
+        Float(microcontact::Parameters<float>{}),
+        microcontact::FrictionlessContact<float>(microcontact::Parameters<float>{})};
     dem2d::ArchiveReader a(path, magic, 1);
     CHECK_THROWS_WITH(dem2d::load_world(a, w), Catch::Contains(path) && Catch::Contains("another build"));
   }

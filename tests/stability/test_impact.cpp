@@ -83,7 +83,7 @@ TEST_CASE("Impact: the reference integrator dem2d and the pair stepper run the s
     dem2d::Settings<double> settings;
     settings.local_damping = 0.0;
     settings.time_step = dt;
-    dem2d::World<Impact<double>::Law> world(impact.law(), dem2d::FrictionlessWall<double>{}, settings);
+    dem2d::World<Impact<double>::Law> world(impact.law(), microcontact::FrictionlessContact<double>{}, settings);
     const double gap = phase * impact.speed * dt;
     world.add_disk(-impact.radius - 0.5 * gap, 0.0, impact.radius, impact.density);
     world.add_disk(impact.radius + 0.5 * gap, 0.0, impact.radius, impact.density);

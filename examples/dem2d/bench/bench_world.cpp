@@ -42,7 +42,7 @@ World hexagonal_packing(int columns, int rows, bool shuffled = false) {
   world.add_wall({0, T(2) * r + (rows - 1) * h}, {0, -1});
   world.add_wall({0, 0}, {1, 0});
   world.add_wall({T(2) * r + (columns - 0.5) * a, 0}, {-1, 0});
-  world.set_bond_strength(T(1e4));
+  world.set_rnb(T(1e4));
   world.step();
   world.install_bonds(T(1e-9));
   world.reset_energy();
@@ -73,7 +73,7 @@ double heap_bytes() {
 template <class T>
 using Paper = microcontact::BondedContact<T>;
 template <class T, class L>
-using World = dem2d::World<Paper<T>, dem2d::FrictionlessWall<T>, L>;
+using World = dem2d::World<Paper<T>, microcontact::FrictionlessContact<T>, L>;
 
 BENCHMARK_TEMPLATE(step, World<double, microcontact::NullLedger>)->Arg(64);
 BENCHMARK_TEMPLATE(step, World<double, microcontact::EnergyLedger<double>>)->Arg(64);

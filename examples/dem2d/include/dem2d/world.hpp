@@ -31,10 +31,6 @@
 
 namespace dem2d {
 
-/// The default wall law: linear normal spring, frictionless, no rolling resistance.
-template <class T>
-using FrictionlessWall = microcontact::ContactLaw<T, microcontact::LinearNormal, microcontact::NoTangential>;
-
 /// Scene settings. Changing them between steps is allowed.
 template <class T>
 struct Settings {
@@ -51,7 +47,7 @@ struct Settings {
 /// with the contact increments of step t taken as v(t - dt/2) dt (microcontact::disk_disk, disk_wall).
 /// PairLaw and WallLaw are microcontact::ContactLaw compositions of one scalar; Ledger is
 /// microcontact::NullLedger (no energy tallies at all) or microcontact::EnergyLedger<double>.
-template <class PairLaw, class WallLaw = FrictionlessWall<typename PairLaw::Scalar>,
+template <class PairLaw, class WallLaw = microcontact::FrictionlessContact<typename PairLaw::Scalar>,
           class Ledger = microcontact::NullLedger>
 class World {
  public:
@@ -123,7 +119,7 @@ class World {
   const WallLaw& wall_law() const noexcept { return wall_law_; }
 
   /// R_nb for the coming steps, N (the host evaluates Eq. 12 at the current strain once per step).
-  void set_bond_strength(T value) {
+  void set_rnb(T value) {
     microcontact::require(microcontact::Parameter::rnb, value);
     context_.rnb = value;
   }
