@@ -2,9 +2,13 @@
 """summary.py OUT RUNS SCALING_RUNS SIZES...: the tables of bench/lammps/run.sh from its LAMMPS logs (markdown on
 stdout), and OUT/scaling.svg."""
 import math
+import os
 import re
 import statistics
 import sys
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "examples", "plot"))
+import plot  # noqa: E402  (the examples' SVG line plots)
 
 out, runs, scaling_runs, sizes = sys.argv[1], int(sys.argv[2]), int(sys.argv[3]), sys.argv[4:]
 median = statistics.median
@@ -78,30 +82,7 @@ for r in rows:
           f"| {r['per_contact']:.0f} |")
 
 # The plot: Pair ns per contact per step against the disks (log scale), one line per process count.
-width, height, left, bottom, top, right = 420, 260, 50, 40, 15, 110
-xs = [math.log10(r["n"]) for r in rows]
-ymax = max(r["pair"] for r in rows) * 1.15
-x0, x1 = math.floor(min(xs)), math.ceil(max(xs))
-X = lambda v: left + (v - x0) / max(x1 - x0, 1) * (width - left - right)
-Y = lambda v: height - bottom - v / ymax * (height - bottom - top)
-svg = [f'<svg xmlns="http://www.w3.org/2000/svg" width="{width}" height="{height}" font-family="sans-serif" '
-       'font-size="11">',
-       f'<line x1="{left}" y1="{Y(0)}" x2="{width - right}" y2="{Y(0)}" stroke="black"/>',
-       f'<line x1="{left}" y1="{Y(0)}" x2="{left}" y2="{top}" stroke="black"/>']
-for e in range(x0, x1 + 1):
-    svg.append(f'<text x="{X(e)}" y="{Y(0) + 15}" text-anchor="middle">1e{e}</text>')
-step = 10 if ymax > 40 else 5
-for v in range(0, int(ymax) + 1, step):
-    svg.append(f'<text x="{left - 5}" y="{Y(v) + 4}" text-anchor="end">{v}</text>')
-svg.append(f'<text x="{(left + width - right) / 2}" y="{height - 8}" text-anchor="middle">disks</text>')
-svg.append(f'<text x="12" y="{(top + height - bottom) / 2}" transform="rotate(-90 12 {(top + height - bottom) / 2})" '
-           'text-anchor="middle">Pair, ns per contact per step</text>')
-for np, colour in ((1, "#1f77b4"), (2, "#d62728")):
-    points = [(X(math.log10(r["n"])), Y(r["pair"])) for r in rows if r["np"] == np]
-    svg.append(f'<polyline fill="none" stroke="{colour}" stroke-width="2" points="'
-               + " ".join(f"{x:.1f},{y:.1f}" for x, y in points) + '"/>')
-    svg += [f'<circle cx="{x:.1f}" cy="{y:.1f}" r="3" fill="{colour}"/>' for x, y in points]
-    ly = top + 15 * np
-    svg.append(f'<text x="{width - right + 10}" y="{ly}" fill="{colour}">{np} process{"es" if np > 1 else ""}</text>')
-svg.append("</svg>")
-open(f"{out}/scaling.svg", "w").write("\n".join(svg) + "\n")
+series = [(f"{np} process{'es' if np > 1 else ''}", colour, [math.log10(r["n"]) for r in rows if r["np"] == np],
+           [r["pair"] for r in rows if r["np"] == np], None, None, None) for np, colour in ((1, "#1f77b4"), (2, "#d62728"))]
+plot.line_plot(f"{out}/scaling.svg", "pair_style microcontact: Pair time against the disks", "log10 of the disks",
+               "Pair, ns per contact per step", series, xscale=1.0)
