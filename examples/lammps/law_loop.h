@@ -130,9 +130,7 @@ class LawLoop final : public Loop {
       double torque_i = 0.0;
       for (int jj = 0, n = numneigh[i]; jj < n; ++jj, stored += words) {
         const int j = neighbours[jj] & NEIGHMASK;
-        State s;
-        std::memcpy(static_cast<void*>(&s), stored, sizeof s);
-        if (at.apart(di, j) && !Law::bonded(s)) {  // no force, no history
+        if (at.apart(di, j) && !Law::bonded(load(stored))) {  // no force, no history
           if constexpr (damped && Ledger::enabled) {
             if (!setup && (stored[law_words] != 0.0 || stored[law_words + 1] != 0.0)) {
               const int a = at.tag[i] < at.tag[j] ? i : j, b = a == i ? j : i;
@@ -147,7 +145,8 @@ class LawLoop final : public Loop {
         const int a = i_first ? i : j, b = i_first ? j : i;
         const Disk<double> dj = at.disk(j);
         const Disk<double>&da = i_first ? di : dj, &db = i_first ? dj : di;
-        ContactGeometry<double> g = disk_disk(da, db, step.dt);
+        State s = load(stored);
+        ContactGeometry<double> g = disk_disk<damped>(da, db, step.dt);
         if (g.increment.overlap <= 0.0 && !Law::bonded(s)) {
           if constexpr (damped && Ledger::enabled) {
             if (a < nlocal && !setup) ledger.damping += dashpot_work(stored, g.increment, step);

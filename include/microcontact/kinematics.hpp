@@ -72,13 +72,14 @@ ContactGeometry<T> geometry(const Vector2<T>& n, T overlap, const Vector2<T>& re
 
 /// Disk i against disk j at the end of a step of length dt (velocities at mid-step for
 /// a centred-difference host). Overlap u_n = r_i + r_j - |x_j - x_i|; coincident centres
-/// give normal (1, 0).
-template <class T>
+/// give normal (1, 0). With_mass false leaves the effective mass 0 and the masses unread, for a
+/// law without dashpots (the only part that reads it).
+template <bool with_mass = true, class T>
 ContactGeometry<T> disk_disk(const Disk<T>& i, const Disk<T>& j, T dt) noexcept {
   const Vector2<T> d = j.position - i.position;
   const T distance = d.norm();
   const Vector2<T> n = distance > T(0) ? Vector2<T>(d / distance) : Vector2<T>(T(1), T(0));
-  const T mass = i.mass * j.mass / (i.mass + j.mass);
+  const T mass = with_mass ? i.mass * j.mass / (i.mass + j.mass) : T(0);
   const T overlap = i.radius + j.radius - distance;
   const T half = T(0.5) * overlap;
   return detail::geometry(n, overlap, Vector2<T>(i.velocity - j.velocity), i.radius - half, j.radius - half, i.spin,
