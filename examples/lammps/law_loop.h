@@ -144,9 +144,13 @@ class LawLoop final : public Loop {
         const bool i_first = tag_i < at.tag[j];
         const int a = i_first ? i : j, b = i_first ? j : i;
         const Disk<double> dj = at.disk(j);
-        const Disk<double>&da = i_first ? di : dj, &db = i_first ? dj : di;
+        // Two calls, not one on disks selected by reference: that would pass both disks through memory.
+        ContactGeometry<double> g;
+        if (i_first)
+          g = disk_disk<damped>(di, dj, step.dt);
+        else
+          g = disk_disk<damped>(dj, di, step.dt);
         State s = load(stored);
-        ContactGeometry<double> g = disk_disk<damped>(da, db, step.dt);
         if (g.increment.overlap <= 0.0 && !Law::bonded(s)) {
           if constexpr (damped && Ledger::enabled) {
             if (a < nlocal && !setup) ledger.damping += dashpot_work(stored, g.increment, step);
@@ -162,7 +166,7 @@ class LawLoop final : public Loop {
           g.increment.d_shear = 0.0;
           g.increment.d_rotation = 0.0;
         } else if (lammps_slip) {  // LAMMPS's slip velocity takes the radii as lever arms
-          g.increment.shear_velocity += 0.5 * g.increment.overlap * (da.spin + db.spin);
+          g.increment.shear_velocity += 0.5 * g.increment.overlap * (di.spin + dj.spin);
           g.increment.d_shear = g.increment.shear_velocity * step.dt;
         }
         Response<double> r;
@@ -193,7 +197,10 @@ class LawLoop final : public Loop {
           torque_i += load.torque_j;
           if (j < nlocal) at.add(j, load.force_i, load.torque_i);
         }
-        if (tally) tally->pair(a, b, load.force_i, da.position - db.position);
+        if (tally) {
+          const Vector2<double> i_minus_j = di.position - dj.position;
+          tally->pair(a, b, load.force_i, i_first ? i_minus_j : Vector2<double>(-i_minus_j));
+        }
       }
       at.add(i, force_i, torque_i);
     }
@@ -217,7 +224,7 @@ class LawLoop final : public Loop {
       d.velocity = Vector2<double>(v[3 * k], v[3 * k + 1]);
       d.spin = omega[3 * k + 2];
       d.radius = radius[k];
-      d.mass = rmass[k];
+      d.mass = damped ? rmass[k] : 0.0;  // only the dashpots read it
       return d;
     }
     /// Apart by more than rounding: the centre distance exceeds the radii's sum by a relative 5e-13, so that
