@@ -52,6 +52,23 @@ TEST_CASE("Kinematics: disk_disk overlap, normal, velocities and increments", "[
   CHECK(same.increment.overlap == 2e-3);
 }
 
+TEST_CASE("Kinematics: disk_disk<false> is disk_disk without the effective mass, and reads no mass", "[kinematics]") {
+  const double dt = 1e-6;
+  const auto i = disk(V(0, 0), V(1, 0.5), 2, 1e-3, 2e-3);
+  const auto j = disk(V(1.2e-3, 0.9e-3), V(-1, 0.25), -3, 1e-3, std::nan(""));  // a NaN mass is never read
+  const auto with = disk_disk(i, disk(j.position, j.velocity, j.spin, j.radius, 6e-3), dt);
+  const auto without = disk_disk<false>(i, j, dt);
+  CHECK(without.increment.effective_mass == 0.0);
+  CHECK(without.normal == with.normal);
+  CHECK(without.arm_i == with.arm_i);
+  CHECK(without.arm_j == with.arm_j);
+  CHECK(without.increment.overlap == with.increment.overlap);
+  CHECK(without.increment.normal_velocity == with.increment.normal_velocity);
+  CHECK(without.increment.shear_velocity == with.increment.shear_velocity);
+  CHECK(without.increment.d_shear == with.increment.d_shear);
+  CHECK(without.increment.d_rotation == with.increment.d_rotation);
+}
+
 TEST_CASE("Kinematics: disk_disk in any orientation matches the rigid-body motion of the contact points",
           "[kinematics][random]") {
   std::mt19937_64 rng(7);
