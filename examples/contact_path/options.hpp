@@ -47,8 +47,8 @@ inline std::string usage() {
   for (const auto& d : mc::parameter_table) {
     if (!offered(d.id)) continue;
     char line[256];
-    std::snprintf(line, sizeof line, "  --%-9s %-7s %-4s default %-7s %s, %s\n", d.name, d.symbol, d.unit,
-                  mc::detail::shortest(d.default_value).c_str(), d.meaning, mc::range_text(d.range));
+    std::snprintf(line, sizeof line, "  --%-9s %-7s %-4s default %-7g %s, %s\n", d.name, d.symbol, d.unit,
+                  d.default_value, d.meaning, mc::range_text(d.range));
     text += line;
   }
   return text;
