@@ -65,17 +65,4 @@ mkdir -p "$img"
 awk -v dir="$img" '/^## 1\./ { f = dir "/styles.md"; next } /^## 2\./ { f = dir "/scaling.md"; next }
   f { print > f }' "$out/summary.md"
 cp "$out/scaling.svg" "$img/scaling.svg"
-python3 - "$out/summary.md" "$img/styles.targets.md" <<'EOF'
-import re, sys
-text = open(sys.argv[1]).read()
-pair = dict(re.findall(r"^\| (\d) process(?:es)? \| ([^\n]*)$", text.split("| Loop |")[0], re.M))
-ratios = {np: [float(x) for x in re.findall(r"\*\*([0-9.]+)\*\*", row)] for np, row in pair.items()}
-one, two = ratios["1"], ratios["2"]
-section = "[LAMMPS](#pair_style-microcontact-in-lammps)"
-rows = [("`pair_style microcontact` Pair time, 1 process: >= 5 x `pair granular`", one[0], 5),
-        ("the same, >= 3 x `gran/hooke/history` (no rolling, same physics)", one[2], 3),
-        ("the same, 2 processes with `compute microcontact`: >= 4 x `pair granular`", two[1], 4)]
-with open(sys.argv[2], "w") as f:
-    for name, value, target in rows:
-        f.write(f"| {name} | {value:.2f} x | {'yes' if value >= target else 'no'} | {section} |\n")
-EOF
+cp "$out/styles.targets.md" "$img/styles.targets.md"

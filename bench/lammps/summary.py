@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """summary.py OUT RUNS SCALING_RUNS SIZES...: the tables of bench/lammps/run.sh from its LAMMPS logs (markdown on
-stdout), and OUT/scaling.svg."""
+stdout), OUT/scaling.svg and OUT/styles.targets.md."""
 import math
 import os
 import re
@@ -55,6 +55,17 @@ for timer in ("pair", "loop"):
               f"| **{m['granular'] / m['microcontact_compute']:.2f}** | {m['hooke']:.1f} "
               f"| {m['microcontact_no_rolling']:.1f} | **{m['hooke'] / m['microcontact_no_rolling']:.2f}** |")
     print()
+# The targets' rows of docs/performance.md (bench/performance_page.py), from the same Pair medians.
+pair = {np: {case: median(ns[case, np, "pair"]) for case in cases} for np in (1, 2)}
+targets = [("`pair_style microcontact` Pair time, 1 process: >= 5 x `pair granular`", 1, "granular", "microcontact", 5),
+           ("the same, >= 3 x `gran/hooke/history` (no rolling, same physics)", 1, "hooke", "microcontact_no_rolling", 3),
+           ("the same, 2 processes with `compute microcontact`: >= 4 x `pair granular`", 2, "granular",
+            "microcontact_compute", 4)]
+with open(f"{out}/styles.targets.md", "w") as f:
+    for name, np, base, ours, target in targets:
+        ratio = round(pair[np][base] / pair[np][ours], 2)  # as the table gives it
+        f.write(f"| {name} | {ratio:.2f} x | {'yes' if ratio >= target else 'no'} | "
+                "[LAMMPS](#pair_style-microcontact-in-lammps) |\n")
 print("Per-round Pair ratios (baseline over microcontact, each round on its own):\n")
 for np in (1, 2):
     for base, ours in pairs:
