@@ -52,11 +52,12 @@ def biaxial_rows():
     if os.path.exists(side):
         with open(side, encoding="utf-8") as f:
             table = list(csv.DictReader(f))
-        median = lambda build: statistics.median(float(r["ns_per_particle_step"]) for r in table if r["build"] == build)
+        median = lambda build: statistics.median(float(r["ns_per_particle_step_cpu"]) for r in table
+                                                if r["build"] == build)
         ratio = median("3957a02") / median("this tree")
         rows.append(f"| dem2d: >= 1.8 x faster per particle per step than 3957a02 (the default run's first 2 %) | "
                     f"{ratio:.2f} x (medians of {len(table) // 2} interleaved runs each) | {yes(ratio >= 1.8)} | "
-                    "[dem2d](#side-by-side-with-3957a02) |")
+                    "[dem2d](#side-by-side-with-3957a02), [its bound](#instructions-of-a-step-and-what-bounds-it) |")
     return rows
 
 

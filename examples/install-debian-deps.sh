@@ -9,7 +9,7 @@ packages=(cmake ninja-build g++ libeigen3-dev)
 case ${1:-} in
   examples) ;;
   reproduction) packages+=(python3) ;;
-  "") packages+=(clang libclang-rt-14-dev catch2 libbenchmark-dev python3 strace) ;;
+  "") packages+=(clang libclang-rt-14-dev catch2 libbenchmark-dev python3 strace valgrind) ;;
   *)
     echo "install-debian-deps.sh: unknown mode '$1' (none, examples or reproduction)" >&2
     exit 2
