@@ -28,6 +28,14 @@
 #else
 #define DEM2D_FLATTEN
 #endif
+// Before a loop whose iterations touch disjoint elements of distinct arrays: vectorise it without alias checks.
+#if defined(__clang__)
+#define DEM2D_INDEPENDENT_ITERATIONS _Pragma("clang loop vectorize(assume_safety)")
+#elif defined(__GNUC__)
+#define DEM2D_INDEPENDENT_ITERATIONS _Pragma("GCC ivdep")
+#else
+#define DEM2D_INDEPENDENT_ITERATIONS
+#endif
 
 namespace dem2d {
 
@@ -266,6 +274,7 @@ class World {
   Ledger ledger_{};
   double gravity_work_ = 0, local_work_ = 0, dashpot_work_ = 0, initial_ = 0, kinetic_correction_ = 0;
   std::vector<T> dashpot_fx_, dashpot_fy_, dashpot_torque_;  ///< per disk: the dashpots' share of the loads
+  std::vector<double> terms_;  ///< move_particles' scratch: per disk, its shift and its terms of the sums
   bool tallies_started_ = false;
   std::array<std::uint64_t, microcontact::failure_mode_count> failures_{};
   std::vector<Microcrack<T>> cracks_;
@@ -396,53 +405,92 @@ void World<P, W, L>::move_walls(T dt) {
   }
 }
 
+// Two passes. The first treats each disk on its own and writes what the sums across disks need into `terms_`, so
+// that the compiler vectorises it; the second adds those terms up in the disks' order. Every disk's motion and every
+// sum are those of one pass over the disks, bit for bit.
 template <class P, class W, class L>
 void World<P, W, L>::move_particles(T dt) {
   Particles<T>& p = particles_;
+  const std::size_t n = p.size();
+  constexpr std::size_t sums = L::enabled ? (tally_dashpots ? 5 : 3) : 0;  // local, gravity, correction, [dashpot x 2]
+  if (terms_.size() != (1 + sums) * n) terms_.assign((1 + sums) * n, 0.0);
+  const auto row = [&](std::size_t k) { return k <= sums ? terms_.data() + k * n : nullptr; };
+  double* shift = row(0);  // squared displacement since the last rebuild
+  double* local = row(1);
+  double* gravity = row(2);
+  double* correction = row(3);
+  double* dashpot_correction = row(4);
+  double* dashpot = row(5);
+  const T* mass = p.mass.data();
+  const T* inertia = p.inertia.data();
+  const T* torque = p.torque.data();
+  const T* x0 = x0_.data();
+  const T* y0 = y0_.data();
+  const T* ex = dashpot_fx_.data();
+  const T* ey = dashpot_fy_.data();
+  const T* et = dashpot_torque_.data();
+  T* fx = p.fx.data();
+  T* fy = p.fy.data();
+  T* vx = p.vx.data();
+  T* vy = p.vy.data();
+  T* spin = p.spin.data();
+  T* x = p.x.data();
+  T* y = p.y.data();
   const T alpha = settings_.local_damping;
   const T gx = settings_.gravity.x(), gy = settings_.gravity.y();
   // Cundall's local damping: F -= alpha |F| sign(v) per component, with v the known half-step velocity.
-  const auto damping = [alpha](T f, T v) { return alpha * std::abs(f) * T((v > T(0)) - (v < T(0))); };
-  double local = 0, gravity = 0, correction = 0, dashpot = 0;
-  T shift2 = T(0);
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    const T m = p.mass[i], dt_m = dt / m, dt_i = dt / p.inertia[i];
-    const T cx = p.fx[i], cy = p.fy[i], ct = p.torque[i];  // contact force and torque
-    const T fx = cx + m * gx, fy = cy + m * gy;
-    const T ux = p.vx[i], uy = p.vy[i], u = p.spin[i];  // v(t - dt/2)
-    const T lx = damping(fx, ux), ly = damping(fy, uy), lt = damping(ct, u);
-    const T vx = ux + (fx - lx) * dt_m, vy = uy + (fy - ly) * dt_m, w = u + (ct - lt) * dt_i;
+  const auto damping = [alpha](T f, T v) { return alpha * std::abs(f) * (T(v > T(0)) - T(v < T(0))); };
+  DEM2D_INDEPENDENT_ITERATIONS
+  for (std::size_t i = 0; i < n; ++i) {
+    const T m = mass[i], dt_m = dt / m, dt_i = dt / inertia[i];
+    const T cx = fx[i], cy = fy[i], ct = torque[i];  // contact force and torque
+    const T bx = cx + m * gx, by = cy + m * gy;      // with the body force
+    const T ux = vx[i], uy = vy[i], u = spin[i];     // v(t - dt/2)
+    const T lx = damping(bx, ux), ly = damping(by, uy), lt = damping(ct, u);
+    const T wx = ux + (bx - lx) * dt_m, wy = uy + (by - ly) * dt_m, w = u + (ct - lt) * dt_i;
     if constexpr (L::enabled) {
       // Tallies at the full-step velocity (v(t - dt/2) + v(t + dt/2)) / 2: the one that makes
       // the kinetic-energy change of a step exact (docs/integrator.md).
-      const T ax = T(0.5) * (ux + vx), ay = T(0.5) * (uy + vy), aw = T(0.5) * (u + w);
-      local += double(lx * ax + ly * ay + lt * aw) * double(dt);
-      gravity += double(m * (gx * ax + gy * ay)) * double(dt);
+      const T ax = T(0.5) * (ux + wx), ay = T(0.5) * (uy + wy), aw = T(0.5) * (u + w);
+      local[i] = double(lx * ax + ly * ay + lt * aw) * double(dt);
+      gravity[i] = double(m * (gx * ax + gy * ay)) * double(dt);
       // Leapfrog-consistent kinetic energy: 1/2 m v(t + dt/2)^2 - dt/2 F_spring(t) . v(t + dt/2).
-      correction -= 0.5 * double(dt) * double(cx * vx + cy * vy + ct * w);
+      correction[i] = 0.5 * double(dt) * double(cx * wx + cy * wy + ct * w);
       if constexpr (tally_dashpots) {
         // The laws tally the dashpots at v(t - dt/2); the disks feel them at the full-step velocity.
-        const T ex = dashpot_fx_[i], ey = dashpot_fy_[i], et = dashpot_torque_[i];
-        correction += 0.5 * double(dt) * double(ex * vx + ey * vy + et * w);
-        dashpot -= 0.5 * double(dt) * double(ex * (vx - ux) + ey * (vy - uy) + et * (w - u));
+        dashpot_correction[i] = 0.5 * double(dt) * double(ex[i] * wx + ey[i] * wy + et[i] * w);
+        dashpot[i] = 0.5 * double(dt) * double(ex[i] * (wx - ux) + ey[i] * (wy - uy) + et[i] * (w - u));
       }
     }
-    p.fx[i] = fx;
-    p.fy[i] = fy;
-    p.vx[i] = vx;
-    p.vy[i] = vy;
-    p.spin[i] = w;
-    p.x[i] += vx * dt;
-    p.y[i] += vy * dt;
-    const T sx = p.x[i] - x0_[i], sy = p.y[i] - y0_[i];
-    shift2 = std::max(shift2, sx * sx + sy * sy);
+    fx[i] = bx;
+    fy[i] = by;
+    vx[i] = wx;
+    vy[i] = wy;
+    spin[i] = w;
+    x[i] += wx * dt;
+    y[i] += wy * dt;
+    const T sx = x[i] - x0[i], sy = y[i] - y0[i];
+    shift[i] = double(sx * sx + sy * sy);
   }
-  max_shift_ = std::sqrt(shift2);
+  double shift2 = 0, local_sum = 0, gravity_sum = 0, correction_sum = 0, dashpot_sum = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    shift2 = std::max(shift2, shift[i]);
+    if constexpr (L::enabled) {
+      local_sum += local[i];
+      gravity_sum += gravity[i];
+      correction_sum -= correction[i];
+      if constexpr (tally_dashpots) {
+        correction_sum += dashpot_correction[i];
+        dashpot_sum -= dashpot[i];
+      }
+    }
+  }
+  max_shift_ = std::sqrt(T(shift2));
   if constexpr (L::enabled) {
-    local_work_ += local;
-    dashpot_work_ += dashpot;
-    gravity_work_ += gravity;
-    kinetic_correction_ = correction;
+    local_work_ += local_sum;
+    dashpot_work_ += dashpot_sum;
+    gravity_work_ += gravity_sum;
+    kinetic_correction_ = correction_sum;
   }
 }
 
