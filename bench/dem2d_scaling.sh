@@ -49,7 +49,7 @@ with open(os.path.join(out, "dem2d_scaling.md"), "w") as f:
     for r in (r for r in rows if r[0] == "lattice"):
         s = shuffled[r[1]]
         f.write(f"| {r[1]:,} | {r[2]:,} | {r[3]:.2f} | {s[3]:.2f} | {s[3] / r[3]:.2f} | {r[4]:.2f}, {s[4]:.2f} | "
-                f"{r[5]:.0f} | {r[6]} |\n")
+                f"{r[5]:.0f} | {r[6]:.0f} |\n")
 series = [(order, colour, [math.log10(r[1]) for r in rows if r[0] == order], [r[3] for r in rows if r[0] == order],
            None, None, None) for order, colour in (("lattice", "#1f77b4"), ("shuffled", "#d62728"))]
 plot.line_plot(os.path.join(out, "dem2d_scaling.svg"), "dem2d: cost per contact against the number of disks",
