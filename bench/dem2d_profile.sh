@@ -14,6 +14,8 @@ cpu=${BENCH_CPU-1}
 work=${TMPDIR:-/tmp}/microcontact-dem2d-profile
 out="$root/docs/img/performance"
 command -v valgrind >/dev/null || { echo "dem2d_profile.sh: needs valgrind (apt-get install valgrind)" >&2; exit 2; }
+git -C "$root" cat-file -e "$base^{commit}" 2>/dev/null ||
+  { echo "dem2d_profile.sh: no commit '$base' in this clone's history (a full clone has it)" >&2; exit 2; }
 mkdir -p "$work" "$out"
 
 build() {  # build SOURCE_DIR BUILD_DIR: the biaxial example in Release
