@@ -29,9 +29,9 @@
 #define DEM2D_FLATTEN
 #endif
 // Before a loop whose iterations touch disjoint elements of distinct arrays: vectorise it without alias checks.
-#if defined(__clang__)
-#define DEM2D_INDEPENDENT_ITERATIONS _Pragma("clang loop vectorize(assume_safety)")
-#elif defined(__GNUC__)
+// GCC only: Clang's `loop vectorize(assume_safety)` is an order that warns where it cannot be kept (under the
+// sanitizers' checks, an error with -Werror), and without it Clang's cost model leaves the loop scalar.
+#if defined(__GNUC__) && !defined(__clang__)
 #define DEM2D_INDEPENDENT_ITERATIONS _Pragma("GCC ivdep")
 #else
 #define DEM2D_INDEPENDENT_ITERATIONS
