@@ -110,11 +110,11 @@ def main(runs_file, profiles_file, out):
         for address, count in pair[2].items():
             counts[count] += 1
             op = text.get(address, "?").split()[0]
-            if op in ("sqrtsd", "sqrtpd", "divsd", "divpd") or (op == "call" and "hypot" in text.get(address, "")):
-                marks[count].add(op if op != "call" else "hypot")
+            if op in ("sqrtsd", "sqrtpd", "divsd", "divpd"):
+                marks[count].add(op)
         entries = max(counts)
-        root = [c for c in counts if "sqrtsd" in marks[c] or "sqrtpd" in marks[c] or "hypot" in marks[c]]
-        computed = max(root) if root else 0
+        geometry = [c for c in counts if marks[c] & {"sqrtsd", "sqrtpd"}]  # the distance: once a computed contact
+        computed = max(geometry) if geometry else 0
         ns = median[build]
         rows.append((build, disks, steps, entries / steps / disks, computed / steps / disks,
                      pair[1] / steps / disks, move[1] / steps / disks, total / steps / disks,

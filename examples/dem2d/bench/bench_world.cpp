@@ -49,6 +49,12 @@ World hexagonal_packing(int columns, int rows, bool shuffled = false) {
   return world;
 }
 
+/// Nanoseconds of CPU time per `count` things (disks, contacts) per step.
+benchmark::Counter ns_per_step(const benchmark::State& state, double count) {
+  return benchmark::Counter(double(state.iterations()) * count / 1e9,
+                            benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+
 template <class World>
 void step(benchmark::State& state) {
   const int columns = int(state.range(0)), rows = int(state.range(0)) * 3 / 2;
@@ -57,9 +63,7 @@ void step(benchmark::State& state) {
   const double disks = double(world.particles().size());
   state.counters["disks"] = disks;
   state.counters["contacts"] = double(world.pair_contacts().size());
-  // Seconds of CPU time per (disk x step) x 1e9: nanoseconds per disk per step.
-  state.counters["ns_per_disk_step"] = benchmark::Counter(double(state.iterations()) * disks / 1e9,
-                                                          benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["ns_per_disk_step"] = ns_per_step(state, disks);
   const dem2d::Energy e = world.energy();
   state.counters["residual_rel"] = std::abs(e.residual()) / std::max(1e-300, e.initial);
 }
@@ -92,26 +96,14 @@ void scaling(benchmark::State& state, bool shuffled) {
   const double disks = double(world.particles().size()), contacts = double(world.pair_contacts().size());
   state.counters["disks"] = disks;
   state.counters["contacts"] = contacts;
-  state.counters["ns_per_contact_step"] = benchmark::Counter(double(state.iterations()) * contacts / 1e9,
-                                                             benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
-  state.counters["ns_per_disk_step"] = benchmark::Counter(double(state.iterations()) * disks / 1e9,
-                                                          benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["ns_per_contact_step"] = ns_per_step(state, contacts);
+  state.counters["ns_per_disk_step"] = ns_per_step(state, disks);
   state.counters["bytes_per_disk"] = bytes / disks;
   state.counters["bytes_per_contact"] = double(sizeof(world.pair_contacts()[0]));
 }
 
-BENCHMARK_CAPTURE(scaling, lattice, false)
-    ->Arg(1000)
-    ->Arg(10000)
-    ->Arg(100000)
-    ->Arg(1000000)
-    ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(scaling, shuffled, true)
-    ->Arg(1000)
-    ->Arg(10000)
-    ->Arg(100000)
-    ->Arg(1000000)
-    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(scaling, lattice, false)->RangeMultiplier(10)->Range(1000, 1000000)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(scaling, shuffled, true)->RangeMultiplier(10)->Range(1000, 1000000)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
