@@ -251,7 +251,7 @@ mc::Parameters<T> law_parameters(const Options& o, const std::vector<double>& di
   p.set(mc::parameters::kn, T(k.kn));
   p.set(mc::parameters::mu, T(o.mu));
   p.set(mc::parameters::width, T(o.width > 0 ? o.width : o.beta * 0.5 * mean_d));
-  p.set(mc::parameters::gf_n, T(o.gf_n)).set(mc::parameters::gf_s, T(o.gf_s));
+  p.set(mc::parameters::gf_n, T(o.gf_n)).set(mc::parameters::gf_s, T(o.gf_s)).set(mc::parameters::gf_r, T(o.gf_r));
   return p;
 }
 

@@ -88,6 +88,7 @@ struct Options {
   double gf_n = microcontact::parameters::gf_n.default_value;
   double gf_s = microcontact::parameters::gf_s.default_value;
   std::string rolling = "simplified";
+  double gf_r = microcontact::parameters::gf_r.default_value;
   int particles =
       calibrated_particles;  ///< 0: from the grading at Fujian sand's size and the porosity (--particles auto)
   std::uint64_t seed = 1;
@@ -174,7 +175,9 @@ void declare_options(O& o, V&& v) {
          o.bond, BondParts{});
   v.law(law_option(mc::parameters::gf_n, "with --bond softening"), mc::parameters::gf_n, o.gf_n);
   v.law(law_option(mc::parameters::gf_s, "with --bond softening"), mc::parameters::gf_s, o.gf_s);
-  v.part(Option{"--rolling", "PART", "", "the rolling part (Eqs. 3-11)"}, o.rolling, mc::RollingParts{});
+  v.part(Option{"--rolling", "PART", "", "the rolling part (Eqs. 3-11; softening: docs/laws/softening.md)"}, o.rolling,
+         mc::RollingParts{});
+  v.law(law_option(mc::parameters::gf_r, "with --rolling softening"), mc::parameters::gf_r, o.gf_r);
   v.integer(Option{"--particles", "N", "", "disks; auto: from the grading at Fujian sand's size and --porosity"},
             o.particles, 50, 1e6, "auto");
   v.integer(Option{"--seed", "N", "", "of the placement"}, o.seed, 0, 18446744073709551615.0);
@@ -480,6 +483,9 @@ inline Options parse_options(int argc, const char* const* argv) {
   for (const auto* softening_only : {&microcontact::parameters::gf_n, &microcontact::parameters::gf_s})
     if (was_given((std::string("--") + softening_only->name).c_str()) && o.bond != "softening")
       throw usage_error("option --" + std::string(softening_only->name) + ": G_f is read by --bond softening only");
+  if (was_given("--gf_r") && !microcontact::RollingParts::reads(o.rolling).contains(microcontact::parameters::gf_r))
+    throw usage_error("option --gf_r: G_f^r is not read by --rolling " + o.rolling + " (it is read by --rolling " +
+                      microcontact::RollingParts::readers(microcontact::parameters::gf_r) + ")");
   if (o.quick && !was_given("--particles")) o.particles = quick_particles;
   if (o.quick && !was_given("--inertial-number")) o.inertial_number = quick_inertial_number;
   for (const auto& [option, fraction] :

@@ -109,8 +109,9 @@ using NormalParts = JoinedParts<PartList<LinearNormal, BondedNormal, SofteningNo
 using TangentialParts =
     JoinedParts<PartList<NoTangential, CoulombTangential, BondedTangential, SofteningTangential>,  // Eq. 2
                 UserParts<Slot::tangential>::list>::type;
-using RollingParts = JoinedParts<PartList<NoRolling, PlasticRolling, SimplifiedRolling, NonlinearRolling>,  // 3-11
-                                 UserParts<Slot::rolling>::list>::type;
+using RollingParts =
+    JoinedParts<PartList<NoRolling, PlasticRolling, SimplifiedRolling, NonlinearRolling, SofteningRolling>,  // 3-11
+                UserParts<Slot::rolling>::list>::type;
 using DampingParts = JoinedParts<PartList<NoDamping, ViscousDamping>, UserParts<Slot::damping>::list>::type;
 
 /// Every parameter some offered part reads: what a host's input may name.

@@ -100,68 +100,45 @@ class SimplifiedRolling : public PlasticRolling<T> {
   static constexpr T sqrt3 = T(1.7320508075688772935);
 };
 
-/// The full nonlinear law of Eq. 9. Loading follows Eq. 9 exactly:
-///   M = K_r theta                                  for |theta| <  theta_0,
-///   M = (M_0 - M_0^r) (theta_0 / theta)^2 + M_0^r  for |theta| >= theta_0,
-/// M_0 = B (R_nb + F_n) / 6, theta_0 = 2 (R_nb + F_n) / (K_n B), M_0^r = max(F_n, 0) B / 6.
-/// Unloading (the paper gives none): damage with secant unloading, M = M(theta_max) theta / theta_max
-/// once theta_max = max |theta| has passed theta_0. Softening dissipates into the bond ledger.
-/// The bond breaks (rolling failure) when its share (theta_0 / theta_max)^2 falls to `residual`;
-/// from then on the law is PlasticRolling. The envelope follows F_n, K_n and R_nb: when they rise at
-/// fixed rotation the spring gains energy no rolling work paid for (EnergyLedger::exchange).
-template <class T>
-class NonlinearRolling : public PlasticRolling<T> {
+namespace detail {
+/// A bonded rolling spring that damages, the common form of Eq. 9's law and the softening rolling
+/// bond: M = K_r theta while theta_max = max |theta| <= `Law::peak_rotation`, then the law's envelope
+/// with secant unloading and reloading, M = envelope(theta_max) theta / theta_max (the paper gives no
+/// unloading rule; damage, as a cohesive law's). Unbonded: PlasticRolling's spring.
+template <class T, class Law>
+class DamagedRolling : public PlasticRolling<T> {
   using Plastic = PlasticRolling<T>;
 
  public:
   static constexpr bool bonded = true;
-  static constexpr const char* name = "nonlinear";
-  static constexpr ParameterList reads{parameters::width, parameters::rnb, parameters::residual};
   struct State : Plastic::State {
     T theta = T(0);      ///< relative rotation since the bond was installed, rad
     T theta_max = T(0);  ///< largest |theta| reached (damage), rad
   };
+  using Plastic::Plastic;
 
-  explicit NonlinearRolling(const Parameters<T>& p)
-      : Plastic(p), two_over_width_(T(2) / p[parameters::width]), sqrt_residual_(std::sqrt(p[parameters::residual])) {}
-
-  /// theta_0 of Eq. 9, rad.
-  T theta0(const Coupling<T>& c) const noexcept { return two_over_width_ * (c.rnb + c.fn) * c.kn_inverse; }
-
-  /// Eq. 9 envelope at |theta| = a.
-  T envelope(T a, const Coupling<T>& c) const noexcept {
-    const T t0 = theta0(c);
-    if (a <= t0) return c.kn * this->width_squared_over_12_ * a;
-    const T m0 = this->sixth_width_ * (c.rnb + c.fn);
-    const T ratio = t0 / a;
-    return (m0 - this->limit(c)) * ratio * ratio + this->limit(c);
-  }
-
-  /// Bonded: the Eq. 9 envelope with secant unloading; `damage` is the discrete 1/2 (M dtheta - theta dM):
+  /// Bonded: the envelope with secant unloading; `damage` is the discrete 1/2 (M dtheta - theta dM):
   /// zero on the elastic and secant branches, positive on softening, negative when a rise of F_n, K_n
-  /// or R_nb lifts the envelope at fixed rotation. Unbonded: PlasticRolling's spring.
+  /// or R_nb lifts the envelope at fixed rotation.
   T trial(State& s, const Increment<T>& in, const Coupling<T>& c, T& damage) const noexcept {
     if (!c.bonded) return Plastic::trial(s, in, c, damage);
     const T theta_old = rotation(s, c);
     const T theta = theta_old + in.d_rotation;
     const T a = std::abs(theta);
     const T theta_max = std::max({s.theta_max, std::abs(theta_old), a});
-    const T t0 = theta0(c);
+    const T t0 = law().peak_rotation(c);
     T m;
-    // t0 < 0 means F_n < -R_nb: the tension criterion breaks the bond in this step; take the
-    // elastic trial rather than the secant 0/0 of the envelope at theta_max = 0.
+    // t0 < 0 means a tension beyond the bond's strength: the tension criterion breaks the bond in
+    // this step; take the elastic trial rather than the secant 0/0 of the envelope at theta_max = 0.
     if (theta_max <= t0 || t0 < T(0)) {
       m = this->stiffness(s, c) * theta;
     } else {
-      m = std::copysign(envelope(theta_max, c) * (a / theta_max), theta);
+      m = std::copysign(law().envelope(theta_max, c) * (a / theta_max), theta);
     }
     damage = T(0.5) * (s.m * theta - m * theta_old);
     s.theta = theta;
     s.theta_max = theta_max;
     return m;
-  }
-  bool breaks(const State& s, T, const Coupling<T>& c) const noexcept {
-    return s.theta_max * sqrt_residual_ > theta0(c);
   }
   /// Secant energy 1/2 M theta while bonded (equal to 1/2 M^2 / K_r on the elastic branch).
   T energy(const State& s, const Coupling<T>& c) const noexcept {
@@ -173,6 +150,7 @@ class NonlinearRolling : public PlasticRolling<T> {
   }
 
  private:
+  const Law& law() const noexcept { return static_cast<const Law&>(*this); }
   /// theta; on a bond installed where the contact already carries a moment M (the consolidation
   /// before bonding: theta and theta_max are still 0), the rotation of the elastic branch that carries
   /// it, M / K_r (Eq. 4), so that the bond keeps the moment and its stored energy.
@@ -180,7 +158,46 @@ class NonlinearRolling : public PlasticRolling<T> {
     if (s.theta == T(0) && s.theta_max == T(0) && s.m != T(0)) return s.m / this->stiffness(s, c);
     return s.theta;
   }
+};
+}  // namespace detail
 
+/// The full nonlinear law of Eq. 9. Loading follows Eq. 9 exactly:
+///   M = K_r theta                                  for |theta| <  theta_0,
+///   M = (M_0 - M_0^r) (theta_0 / theta)^2 + M_0^r  for |theta| >= theta_0,
+/// M_0 = B (R_nb + F_n) / 6, theta_0 = 2 (R_nb + F_n) / (K_n B), M_0^r = max(F_n, 0) B / 6.
+/// Unloading (the paper gives none): secant, as detail::DamagedRolling. Softening dissipates into the
+/// bond ledger. The bond breaks (rolling failure) when its share (theta_0 / theta_max)^2 falls to
+/// `residual`; from then on the law is PlasticRolling. The envelope follows F_n, K_n and R_nb: when
+/// they rise at fixed rotation the spring gains energy no rolling work paid for (EnergyLedger::exchange).
+template <class T>
+class NonlinearRolling : public detail::DamagedRolling<T, NonlinearRolling<T>> {
+  using Damaged = detail::DamagedRolling<T, NonlinearRolling<T>>;
+
+ public:
+  static constexpr const char* name = "nonlinear";
+  static constexpr ParameterList reads{parameters::width, parameters::rnb, parameters::residual};
+  using State = typename Damaged::State;
+
+  explicit NonlinearRolling(const Parameters<T>& p)
+      : Damaged(p), two_over_width_(T(2) / p[parameters::width]), sqrt_residual_(std::sqrt(p[parameters::residual])) {}
+
+  /// theta_0 of Eq. 9, rad.
+  T theta0(const Coupling<T>& c) const noexcept { return two_over_width_ * (c.rnb + c.fn) * c.kn_inverse; }
+  T peak_rotation(const Coupling<T>& c) const noexcept { return theta0(c); }
+
+  /// Eq. 9 envelope at |theta| = a.
+  T envelope(T a, const Coupling<T>& c) const noexcept {
+    const T t0 = theta0(c);
+    if (a <= t0) return c.kn * this->width_squared_over_12_ * a;
+    const T m0 = this->sixth_width_ * (c.rnb + c.fn);
+    const T ratio = t0 / a;
+    return (m0 - this->limit(c)) * ratio * ratio + this->limit(c);
+  }
+  bool breaks(const State& s, T, const Coupling<T>& c) const noexcept {
+    return s.theta_max * sqrt_residual_ > theta0(c);
+  }
+
+ private:
   T two_over_width_;
   T sqrt_residual_;
 };

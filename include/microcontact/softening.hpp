@@ -1,5 +1,5 @@
-/// @brief Softening bonds, beyond the paper: past its strength a bond softens linearly to zero over a
-/// displacement set by its fracture energy, unloading to the origin (docs/laws/softening.md).
+/// @brief Softening bonds, beyond the paper: past its strength a bond softens linearly over a
+/// displacement or rotation set by its fracture energy, unloading to the origin (docs/laws/softening.md).
 #pragma once
 
 #include <algorithm>
@@ -9,6 +9,7 @@
 #include "microcontact/increment.hpp"
 #include "microcontact/normal.hpp"
 #include "microcontact/parameters.hpp"
+#include "microcontact/rolling.hpp"
 #include "microcontact/tangential.hpp"
 
 namespace microcontact {
@@ -18,6 +19,8 @@ inline constexpr ParameterDeclaration gf_n{
     "gf_n", "G_f^n", "J", 1.0, Range::positive, "fracture energy of a softening bond in tension (softening.md)"};
 inline constexpr ParameterDeclaration gf_s{
     "gf_s", "G_f^s", "J", 1.0, Range::positive, "fracture energy of a softening bond in shear (softening.md)"};
+inline constexpr ParameterDeclaration gf_r{
+    "gf_r", "G_f^r", "J", 1.0, Range::positive, "fracture energy of a softening bond in rolling (softening.md)"};
 }  // namespace parameters
 
 namespace detail {
@@ -139,6 +142,55 @@ class SofteningTangential : public CoulombTangential<T> {
   T rtb_;
   T peak_;  ///< s_0 = R_tb / K_s, m
   T end_;   ///< s_f = 2 G_f^s / R_tb, m (0 at R_tb = 0: no softening branch)
+};
+
+/// Eq. 11 with a softening bond. M = K_r theta (Eq. 4) to Eq. 11's strength M_p = (sqrt(3) R_nb +
+/// F_n) B / 6, at theta_p = M_p / K_r = theta_0'; beyond it the envelope falls linearly to the
+/// roller's limit M_r = max(F_n, 0) B / 6 (Eq. 8) at theta_f = M_r / K_r + 2 G_f^r / (M_p - M_r), so
+/// that the bond takes G_f^r beyond what the unbonded roller takes over the same rotation. Unloading
+/// and reloading secant through theta_max (detail::DamagedRolling, as Eq. 9's law). The bond breaks
+/// (rolling failure) when theta_max reaches theta_f; then the law is PlasticRolling.
+template <class T>
+class SofteningRolling : public detail::DamagedRolling<T, SofteningRolling<T>> {
+  using Damaged = detail::DamagedRolling<T, SofteningRolling<T>>;
+
+ public:
+  static constexpr const char* name = "softening";
+  static constexpr ParameterList reads{parameters::width, parameters::rnb, parameters::gf_r};
+  using State = typename Damaged::State;
+
+  explicit SofteningRolling(const Parameters<T>& p)
+      : Damaged(p), two_over_width_(T(2) / p[parameters::width]), two_gf_(T(2) * p[parameters::gf_r]) {
+    require_derived("gf_r", p[parameters::gf_r], two_gf_, "2 G_f^r");
+  }
+
+  /// theta_p = theta_0' of Eq. 11, rad.
+  T peak_rotation(const Coupling<T>& c) const noexcept {
+    return two_over_width_ * (sqrt3 * c.rnb + c.fn) * c.kn_inverse;
+  }
+  /// The envelope at |theta| = a: K_r a to theta_p, then linear from M_p to M_r at theta_f, M_r beyond.
+  T envelope(T a, const Coupling<T>& c) const noexcept {
+    const T tp = peak_rotation(c);
+    if (a <= tp) return this->stiffness({}, c) * a;
+    const T mr = this->limit(c);
+    const T tf = end(c);
+    return tf > tp ? mr + (peak(c) - mr) * std::max(tf - a, T(0)) / (tf - tp) : mr;
+  }
+  /// Softened through: theta_max at theta_f, or past theta_p when there is no softening branch.
+  bool breaks(const State& s, T, const Coupling<T>& c) const noexcept {
+    return s.theta_max > peak_rotation(c) && s.theta_max >= end(c);
+  }
+  /// theta_f, rad (0 where the bond holds no moment beyond the roller's, M_p <= M_r).
+  T end(const Coupling<T>& c) const noexcept {
+    const T bond = peak(c) - this->limit(c);
+    return bond > T(0) ? this->limit(c) * this->compliance(c) + two_gf_ / bond : T(0);
+  }
+
+ private:
+  T peak(const Coupling<T>& c) const noexcept { return this->sixth_width_ * (sqrt3 * c.rnb + c.fn); }  // M_p, N m
+  static constexpr T sqrt3 = T(1.7320508075688772935);
+  T two_over_width_;
+  T two_gf_;
 };
 
 }  // namespace microcontact

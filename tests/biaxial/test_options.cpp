@@ -89,9 +89,15 @@ TEST_CASE("biaxial options: a law's parameter is checked as the library declares
   CHECK_THROWS_WITH(parse({"--width", "0"}), "option --width: invalid parameter 'width' = 0: must be finite and > 0");
   CHECK_THROWS_WITH(parse({"--rolling", "none", "--width", "1e-4"}),
                     "option --width: the contact width B is not read by --rolling none (it is read by --rolling "
-                    "plastic|simplified|nonlinear)");
+                    "plastic|simplified|nonlinear|softening)");
   CHECK_THROWS_WITH(parse({"--beta", "2", "--rolling", "none"}), Catch::Contains("option --beta: the contact width B"));
   CHECK_NOTHROW(parse({"--rolling", "none"}));
+  CHECK_THROWS_WITH(parse({"--gf_r", "2"}),
+                    "option --gf_r: G_f^r is not read by --rolling simplified (it is read by "
+                    "--rolling softening)");
+  CHECK_THROWS_WITH(parse({"--rolling", "softening", "--gf_r", "0"}),
+                    "option --gf_r: invalid parameter 'gf_r' = 0: must be finite and > 0");
+  CHECK(parse({"--rolling", "softening", "--gf_r", "2"}).gf_r == 2.0);
   CHECK_THROWS_WITH(parse({"--rnb", "eq12/bogus"}),
                     "option --rnb: 'eq12/bogus' must be one of a number >= 0 (N) or eq12/printed|cancelled|held");
   CHECK_THROWS_WITH(parse({"--rnb", "v_strength"}), Catch::Contains("option --rnb: 'v_strength' must be one of"));

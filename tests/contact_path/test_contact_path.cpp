@@ -378,7 +378,7 @@ TEST_CASE("contact_path: bad options exit 2 with one message naming the option",
     expect_rejected(run("--width 0 " + demo), {"--width: invalid parameter 'width' = 0"});
     expect_rejected(run("--width 0 --rolling none " + demo),
                     {"--width: parameter 'width' is not read by the law normal=bonded tangential=bonded rolling=none "
-                     "damping=none (it is read by rolling=plastic|simplified|nonlinear)"});
+                     "damping=none (it is read by rolling=plastic|simplified|nonlinear|softening)"});
     expect_rejected(run("--residual 0.5 " + demo),
                     {"--residual: parameter 'residual' is not read", "rolling=nonlinear"});
     expect_rejected(run("--residual 1 --rolling nonlinear " + demo),

@@ -97,8 +97,8 @@ struct DrivenContact {
 template <class... Tuples>
 using tuple_cat_t = decltype(std::tuple_cat(std::declval<Tuples>()...));
 
-/// Every composition of the bundled parts, from the lists of part_list.hpp: 2 normal x 3 tangential x
-/// 4 rolling x 2 damping = 48 laws today; a part added to a list is tested here without another edit.
+/// Every composition of the bundled parts, from the lists of part_list.hpp (the product of the lists'
+/// sizes, checked below); a part added to a list is tested here without another edit.
 template <template <class> class... P>
 struct Parts {};
 template <class T, class Normal, class Tangential, class Rolling, class Damping>

@@ -52,10 +52,13 @@ TEMPLATE_LIST_TEST_CASE("Energy identity: within the step-size bound on random p
                         law_test::AllCompositions<double>) {
   using Law = TestType;
   constexpr bool shear = Law::TangentialPart::present, rolls = Law::RollingPart::present;
-  constexpr bool nonlinear = std::is_same_v<typename Law::RollingPart, NonlinearRolling<double>>;
+  // The rolling springs with secant damage (Eq. 9's, the softening one's).
+  constexpr bool damaged =
+      std::is_base_of_v<detail::DamagedRolling<double, typename Law::RollingPart>, typename Law::RollingPart>;
   Parameters<double> p = damped();
   p.set(parameters::residual, 0.25);  // Eq. 9 breaks at theta_max = 2 theta_0, inside these paths
   p.set(parameters::gf_n, 0.12).set(parameters::gf_s, 0.12);  // the softening bonds at w_f < 2 w_0
+  p.set(parameters::gf_r, 0.1);  // the softening rolling bond at theta_f about 1.2 theta_0' (F_n = 0)
   std::mt19937_64 rng(2);
   int breaks = 0;
   for (int n = 0; n < paths; ++n) {
@@ -75,7 +78,7 @@ TEMPLATE_LIST_TEST_CASE("Energy identity: within the step-size bound on random p
       bound += 0.5 * kn * dn * dn;
       if (shear) bound += 0.5 * mu * kn * dn * ds;
       if (rolls) bound += 0.5 * width / 6 * kn * dn * dr;
-      if (nonlinear) bound += 0.5 * kr * dr * dr;
+      if (damaged) bound += 0.5 * kr * dr * dr;
       if (c.last.broke != Failure::none) {
         ++breaks;
         bound += 0.5 * (kn * std::abs(point.overlap) + std::abs(c.law.normal_force(c.state))) * dn;

@@ -114,7 +114,8 @@ TEST_CASE("Parameters: a parameter no chosen part reads is refused, naming those
                     Catch::Contains("(it is read by rolling=nonlinear)"));
   PartNames bogus;
   bogus.rolling = "sideways";
-  CHECK_THROWS_WITH(require_read(parameters::kn, bogus), "'sideways' is not one of none|plastic|simplified|nonlinear");
+  CHECK_THROWS_WITH(require_read(parameters::kn, bogus),
+                    "'sideways' is not one of none|plastic|simplified|nonlinear|softening");
 }
 
 TEST_CASE("Parameters: Eq. 12's forms are named once, and each names its own law", "[parameters][rnb]") {

@@ -164,7 +164,7 @@ TEST_CASE("Parts: State can be copied with memcpy under -Wall -Werror", "[parts]
 }
 
 TEST_CASE("Parts: a part is chosen by its name (RollingParts), and an unknown name is refused", "[parts]") {
-  CHECK(RollingParts::names() == "none|plastic|simplified|nonlinear");
+  CHECK(RollingParts::names() == "none|plastic|simplified|nonlinear|softening");
   CHECK(NormalParts::names() == "linear|bonded|softening");
   CHECK(TangentialParts::names() == "none|coulomb|bonded|softening");
   CHECK(DampingParts::names() == "none|viscous");
@@ -177,5 +177,5 @@ TEST_CASE("Parts: a part is chosen by its name (RollingParts), and an unknown na
     CHECK(chosen == std::string("normal=bonded tangential=bonded rolling=") + name + " damping=none");
   }
   CHECK_THROWS_WITH(RollingParts::visit("sideways", [](auto) { return 0; }),
-                    "'sideways' is not one of none|plastic|simplified|nonlinear");
+                    "'sideways' is not one of none|plastic|simplified|nonlinear|softening");
 }

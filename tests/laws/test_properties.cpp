@@ -30,6 +30,7 @@ TEMPLATE_LIST_TEST_CASE("Properties: limits, non-negative dissipation and no re-
   p.set(parameters::zeta_n, 0.2).set(parameters::zeta_s, 0.2);
   p.set(parameters::residual, 0.25);                          // Eq. 9 breaks inside these paths too
   p.set(parameters::gf_n, 0.12).set(parameters::gf_s, 0.12);  // and so do the softening bonds (w_f < 2 w_0)
+  p.set(parameters::gf_r, 0.1);                               // in rolling, theta_f about 1.2 theta_0' at F_n = 0
   std::mt19937_64 rng(10);
   int broken = 0;
   for (int n = 0; n < paths; ++n) {

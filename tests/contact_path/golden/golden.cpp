@@ -1,4 +1,4 @@
-// Golden responses: every composition of the parts (48 laws, double) driven along every bundled
+// Golden responses: the compositions of the parts that covered() names (double) driven along every bundled
 // path of examples/contact_path/paths, as contact_path reads them, compared with the stored CSV files of
 // this folder. A regression guard, not a proof: it fails when a rewrite (for speed, say) changes an
 // answer, which the law tests may not notice. After a deliberate change of behaviour, regenerate the
