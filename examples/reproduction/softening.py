@@ -1,11 +1,12 @@
 #!/usr/bin/env python3
 """The softening study: the default sample with softening bonds (docs/laws/softening.md) over a range of fracture
 energies against the paper's brittle bond, seeds 1-3, and docs/softening_study.md with its figures written from
-the runs' committed files (docs/img/softening/runs/NAME/: summary.json and the stress_strain.csv columns the page
-reads).
+the runs' committed files (docs/img/softening/runs/NAME/: summary.json, the stress_strain.csv columns the page
+reads and the run's arguments).
 
-usage: softening.py BIAXIAL OUT DOCS [--jobs N]   run (or reuse: a run in OUT with the same arguments is not run
-                                                 again), copy each finished run's files into DOCS, write the page
+usage: softening.py BIAXIAL OUT DOCS [--jobs N]   run (or reuse: a run in OUT or committed in DOCS with the same
+                                                 arguments is not run again), copy each finished run's files into
+                                                 DOCS, write the page
        softening.py --check DOCS                  exit 1 (naming the first difference) unless the page and its
                                                  figures are what the committed files give
 
@@ -26,7 +27,7 @@ import xml.parsers.expat
 
 from figures import group_plot
 from measures import at_strain, stats
-from softening_runs import FRACTURE_ENERGIES, SEEDS, name, run_all, softening_runs
+from softening_runs import BRITTLE, FRACTURE_ENERGIES, GROUPS, ROLLING_ENERGIES, SEEDS, name, run_all, softening_runs
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "plot"))
 import plot  # noqa: E402 (examples/plot: CSV tables, SVG line plots)
@@ -35,12 +36,28 @@ COLUMNS = ("axial_strain", "deviatoric_stress_mpa", "volumetric_strain", "microc
            "e_residual")  # the stress_strain.csv columns kept
 GRADUAL_DROP = 0.3  # a gradual failure's largest fall within 1 % of strain is below 0.3 of the peak
 GROWING_SHARE = 0.25  # cracks still growing: more than this share of the cracks at 15 % form after the largest fall
-GROUPS = (None,) + FRACTURE_ENERGIES  # None: the brittle bond
 PAGE = "softening_study.md"
+FAMILIES = ((False, FRACTURE_ENERGIES), (True, ROLLING_ENERGIES))  # (the rolling bond softens, its G_f)
 
 
-def label(gf):
-    return "brittle (paper)" if gf is None else f"G_f = {gf} J"
+def label(group):
+    if group is BRITTLE:
+        return "brittle (paper)"
+    gf, rolls = group
+    return f"G_f = {gf} J, rolling too" if rolls else f"G_f = {gf} J"
+
+
+def runs_dir(docs, *parts):
+    return os.path.join(docs, "img", "softening", "runs", *parts)
+
+
+def committed(docs, run, args):
+    """Whether DOCS holds the run `run`'s files, made with the arguments `args`."""
+    stamp = runs_dir(docs, run, "arguments.json")
+    if not os.path.isfile(stamp) or not os.path.isfile(runs_dir(docs, run, "summary.json")):
+        return False
+    with open(stamp) as f:
+        return json.load(f) == args
 
 
 def thin(src, dst):
@@ -62,9 +79,10 @@ def copy_runs(out, docs):
             src = os.path.join(out, name(gf, s))
             if not os.path.isfile(os.path.join(src, "summary.json")):
                 continue
-            dst = os.path.join(img, "runs", name(gf, s))
+            dst = runs_dir(docs, name(gf, s))
             os.makedirs(dst, exist_ok=True)
-            shutil.copyfile(os.path.join(src, "summary.json"), os.path.join(dst, "summary.json"))
+            for kept in ("summary.json", "arguments.json"):
+                shutil.copyfile(os.path.join(src, kept), os.path.join(dst, kept))
             thin(os.path.join(src, "stress_strain.csv"), os.path.join(dst, "stress_strain.csv"))
             if s == 1:
                 shutil.copyfile(os.path.join(src, "microcracks_15.svg"),
@@ -76,7 +94,7 @@ def load(docs):
     data = {}
     for gf in GROUPS:
         for s in SEEDS:
-            d = os.path.join(docs, "img", "softening", "runs", name(gf, s))
+            d = runs_dir(docs, name(gf, s))
             if os.path.isfile(os.path.join(d, "summary.json")):
                 with open(os.path.join(d, "summary.json")) as f:
                     data[name(gf, s)] = {"summary": json.load(f),
@@ -96,6 +114,7 @@ def measures(run):
     s, b = run["summary"], run["summary"]["behaviour"]
     c, m = s["microcracks_at_strain_percent"], s["microcracks_by_mode"]
     return {"peak": s["peak_deviatoric_stress_mpa"], "peak_strain": 100 * s["axial_strain_at_peak"],
+            "strain_end": 100 * s["parameters"]["strain_end"],
             "drop": b["largest_drop_within_1pct"], "drop_from": 100 * b["largest_drop_from_strain"],
             "residual": b["residual_share_12_15"], "c04": c["04"], "c09": c["09"], "c15": c["15"],
             "growing": growing_share(run), "tension": m["tension"], "shear": m["shear"], "rolling": m["rolling"],
@@ -108,16 +127,18 @@ def gradual(m):
 
 
 def figures(data, img):
-    """The stress and the cracks against strain (mean and range of the seeds, figures.group_plot), and the failure
-    measures against G_f."""
-    groups = [(label(gf), [data[name(gf, s)] for s in SEEDS if name(gf, s) in data]) for gf in GROUPS]
-    groups = [(k, g) for k, g in groups if g]
-    for column, file, title, ylabel in (
-            ("deviatoric_stress_mpa", "stress_strain.svg", "Deviatoric stress, mean and range of the seeds",
-             "sigma_1 - sigma_3 (MPa)"),
-            ("microcracks", "microcracks.svg", "Microcracks, mean and range of the seeds", "broken bonds")):
-        group_plot(os.path.join(img, file), title, ylabel, groups, column)
-    against_gf(data, img)
+    """For each family against the brittle bond: the stress and the cracks against strain (mean and range of the
+    seeds, figures.group_plot), and the failure measures against G_f."""
+    for rolls, energies in FAMILIES:
+        groups = [(label(gf), [data[name(gf, s)] for s in SEEDS if name(gf, s) in data])
+                  for gf in (BRITTLE,) + tuple((g, rolls) for g in energies)]
+        groups = [(k, g) for k, g in groups if g]
+        for column, file, title, ylabel in (
+                ("deviatoric_stress_mpa", "stress_strain", "Deviatoric stress", "sigma_1 - sigma_3 (MPa)"),
+                ("microcracks", "microcracks", "Microcracks", "broken bonds")):
+            group_plot(os.path.join(img, figure(file, rolls)), f"{title}, {family(rolls)} (seeds' mean, range)",
+                       ylabel, groups, column)
+        against_gf(data, img, rolls)
 
 
 def resolved(gf, low, high):
@@ -127,63 +148,95 @@ def resolved(gf, low, high):
     return "resolves it at no R_nb" if gf < low else f"resolves it only where R_nb^2 / K_n < {gf:g} J"
 
 
-def against_gf(data, img):
-    """The largest fall, the residual and the growing share against log10 G_f (mean and range of the seeds), the
-    brittle bond's means dashed, the gradual failure's 0.3 dotted."""
+def figure(what, rolls):
+    return f"{what}_rolling.svg" if rolls else f"{what}.svg"
+
+
+def family(rolls):
+    return "every bond softening" if rolls else "the normal and shear bonds softening"
+
+
+def against_gf(data, img, rolls):
+    """The largest fall, the residual and the growing share against log10 G_f (mean and range of the seeds) of one
+    family, the brittle bond's means dashed, the gradual failure's 0.3 dotted."""
     ran = {k: measures(v) for k, v in data.items()}
-    gfs = [g for g in FRACTURE_ENERGIES if any(name(g, s) in ran for s in SEEDS)]
+    gfs = [(g, rolls) for g in dict(FAMILIES)[rolls] if any(name((g, rolls), s) in ran for s in SEEDS)]
     if not gfs:
         return
-    x = [math.log10(float(g)) for g in gfs]
+    x = [math.log10(float(g)) for g, _ in gfs]
     series = [(f"gradual: fall below {GRADUAL_DROP}", "#888888", [x[0], x[-1]], [GRADUAL_DROP] * 2, None, None, "2,3")]
     for k, (key, lab) in enumerate((("drop", "largest fall"), ("residual", "residual 12-15 %"),
                                     ("growing", "cracks after the fall"))):
         v = [[ran[name(g, s)][key] for s in SEEDS if name(g, s) in ran] for g in gfs]
         series.append((lab, plot.COLOURS[k], x, [statistics.fmean(a) for a in v], [min(a) for a in v],
                        [max(a) for a in v], ""))
-        brittle = [ran[name(None, s)][key] for s in SEEDS if name(None, s) in ran]
+        brittle = [ran[name(BRITTLE, s)][key] for s in SEEDS if name(BRITTLE, s) in ran]
         if brittle:
             series.append((f"{lab}, brittle", plot.COLOURS[k], [x[0], x[-1]], [statistics.fmean(brittle)] * 2,
                            None, None, "6,4"))
-    plot.line_plot(os.path.join(img, "against_gf.svg"), "Failure against the fracture energy (seeds' mean, range)",
-                   "log10 G_f (J)", "fraction (of the peak; of the cracks)", series, xscale=1.0)
+    plot.line_plot(os.path.join(img, figure("against_gf", rolls)), f"Failure against G_f, {family(rolls)} (seeds' "
+                   "mean, range)", "log10 G_f (J)",
+                   "fraction (of the peak; of the cracks)", series, xscale=1.0)
 
 
-def verdict(add, ran, summary):
-    """Whether some G_f makes the sample fail gradually, and what the runs say about why (or why not)."""
-    gfs = [g for g in FRACTURE_ENERGIES if g in summary]
-    if not gfs or None not in summary:
+def verdict(add, ran, summary, rolls):
+    """Whether some G_f of one family makes the sample fail gradually, and what the runs say about why (or why not)."""
+    gfs = [(g, rolls) for g in dict(FAMILIES)[rolls] if (g, rolls) in summary]
+    if not gfs or BRITTLE not in summary:
         return
     every = [g for g in gfs if all(gradual(ran[n]) for n in summary[g][1])]
-    some = sum(gradual(ran[n]) for g in gfs for n in summary[g][1])
-    b, top = summary[None][0], summary[gfs[-1]][0]
-    drops = [summary[g][0]["drop"] for g in gfs]
+    some = [g for g in gfs if any(gradual(ran[n]) for n in summary[g][1])]
+    runs = sum(gradual(ran[n]) for g in gfs for n in summary[g][1])
+    b, top = summary[BRITTLE][0], summary[gfs[-1]][0]
+    # A group whose peak comes within 1 % of the end of the test has no measured fall after it.
+    failing = [g for g in gfs if summary[g][0]["peak_strain"] < summary[g][0]["strain_end"] - 1] or gfs
+    drops = [summary[g][0]["drop"] for g in failing]
     best = max(gfs, key=lambda g: summary[g][0]["residual"])
-    cpu = [c for g in gfs for c in summary[g][2]]
+    lowest = min(failing, key=lambda g: summary[g][0]["drop"])
     if every:
-        add(f"**Verdict**: {', '.join(label(g) for g in every)} makes the sample fail gradually on every seed.")
+        text = f"**Verdict**: {', '.join(label(g) for g in every)} makes the sample fail gradually on every seed"
+    elif some:
+        text = (f"**Verdict**: some runs fail gradually ({runs} of {sum(len(summary[g][1]) for g in gfs)}: "
+                f"{', '.join(label(g) for g in some)}), no fracture energy on every seed")
     else:
-        add(f"**Verdict**: none of the fracture energies tried makes the sample fail gradually ({some} of "
-            f"{sum(len(summary[g][1]) for g in gfs)} runs are): the mean largest fall stays {min(drops):.3f}-"
-            f"{max(drops):.3f} of the peak, against the brittle bond's {b['drop']:.3f}.")
+        text = (f"**Verdict**: none of the fracture energies tried makes the sample fail gradually ({runs} of "
+                f"{sum(len(summary[g][1]) for g in gfs)} runs are)")
+    late = [g for g in gfs if g not in failing]
+    add(text + f": the mean largest fall is {min(drops):.3f}-{max(drops):.3f} of the peak (lowest at "
+        f"{label(lowest)}), against the brittle bond's {b['drop']:.3f}"
+        + (f"; at {', '.join(label(g) for g in late)} the mean peak comes within 1 % of the end of the test, so no "
+           "fall after it is measured" if late else "") + ".")
     add("")
-    add("Why, as the modes say: the fall comes with bonds that fail in rolling. As G_f rises, fewer bonds fail in "
-        "tension or shear "
-        f"({b['tension'] + b['shear']:.0f} per run with the brittle bond, {top['tension'] + top['shear']:.0f} at "
-        f"{label(gfs[-1])}) and more in rolling ({b['rolling']:.0f}, {top['rolling']:.0f}): the bonds that soften "
-        "survive in tension and shear until their rolling strength (Eq. 11's theta_0', Eq. 9's M_0) is reached, "
-        "and that break is brittle, as the paper's. What the softening does give: the residual stress at "
-        f"12-15 % rises from {b['residual']:.3f} to {summary[best][0]['residual']:.3f} of the peak "
-        f"({label(best)}), the peak from {b['peak']:.2f} to {top['peak']:.2f} MPa ({label(gfs[-1])}), and the "
-        f"energy the bonds take from {b['e_bond']:.0f} J to {top['e_bond']:.0f} J. A gradual failure of this "
-        "sample would need the rolling bond to soften too (a rolling part with a fracture energy of its own); "
-        "none is offered.")
+    if not rolls:
+        add("Why, as the modes say: the fall comes with bonds that fail in rolling. As G_f rises, fewer bonds fail in "
+            "tension or shear "
+            f"({b['tension'] + b['shear']:.0f} per run with the brittle bond, {top['tension'] + top['shear']:.0f} at "
+            f"{label(gfs[-1])}) and more in rolling ({b['rolling']:.0f}, {top['rolling']:.0f}): the bonds that soften "
+            "survive in tension and shear until their rolling strength (Eq. 11's theta_0', Eq. 9's M_0) is reached, "
+            "and that break is brittle, as the paper's. What the softening does give: the residual stress at "
+            f"12-15 % rises from {b['residual']:.3f} to {summary[best][0]['residual']:.3f} of the peak "
+            f"({label(best)}), the peak from {b['peak']:.2f} to {top['peak']:.2f} MPa ({label(gfs[-1])}), and the "
+            f"energy the bonds take from {b['e_bond']:.0f} J to {top['e_bond']:.0f} J. The next section softens the "
+            "rolling bond too.")
+    else:
+        first = summary[gfs[0]][0]
+        add("Why, as the runs say: with every bond softening, the fracture energy moves the sample from snapping to "
+            f"hardening. At {label(gfs[0])} the peak is {first['peak']:.2f} MPa at {first['peak_strain']:.1f} % "
+            f"and the largest fall {first['drop']:.3f} of it; at {label(gfs[-1])} the peak is {top['peak']:.2f} MPa "
+            f"at {top['peak_strain']:.1f} %, {top['c15']:.0f} bonds broken at 15 % (the brittle bond: "
+            f"{b['c15']:.0f}), and the bonds take E_b = {top['e_bond']:.0f} J against {b['e_bond']:.0f} J (most "
+            "of it the damage of bonds that soften and do not break). A bond in rolling now needs a rotation of "
+            "about 2 G_f^r / M_p to break instead of breaking at Eq. 11's theta_0', and the larger G_f^r the "
+            "later the sample's band forms: the fall is traded for a higher and later peak, not removed, over "
+            "the fracture energies tried.")
     add("")
+    cpu = [c for g in gfs for c in summary[g][2]]
     text = "What it costs: "
     if cpu:
         text += (f"the shearing's CPU time per particle step is {statistics.fmean(cpu):.2f} times the brittle bond's "
                  f"({min(cpu):.2f}-{max(cpu):.2f} over the {len(cpu)} pairs of runs on one seed; whole-process timing "
-                 "on a shared machine, two runs at a time, a rough ratio; the cost per contact alone is the contact "
+                 "on a shared machine, two runs at a time, and the runs of a family not always beside the brittle "
+                 "bond's: a rough ratio; the cost per contact alone is the contact "
                  "benchmark's, [performance.md](performance.md)); and ")
     add(text + f"the calibrated sample is no longer calibrated: its peak moves by "
         + ", ".join(f"{100 * (summary[g][0]['peak'] / b['peak'] - 1):+.1f} %" for g in gfs)
@@ -200,6 +253,7 @@ def page(data):
     kn = law["kn"]
     rnb = [v["summary"][k] for v in data.values() for k in ("rnb_min", "rnb_max")]
     e_peak = lambda r: r * r / (2 * kn)
+    e_roll = lambda r: (3 ** 0.5 * r * law["width"] / 6) ** 2 / (2 * kn * law["width"] ** 2 / 12)
     add("<!-- Written by examples/reproduction/softening.py from the runs' files under docs/img/softening/runs: "
         "run ./examples/reproduction/softening.sh, do not edit. -->")
     add("# Softening bonds on the paper's sample")
@@ -210,10 +264,12 @@ def page(data):
         f"{first['parameters']['confining']:g} MPa, sheared to {100 * first['parameters']['strain_end']:g} %): "
         "`biaxial --seed S "
         "--bond softening --gf_n G --gf_s G` for G = " + ", ".join(f"{g} J" for g in FRACTURE_ENERGIES) +
-        " (the same fracture energy in tension and shear), against the paper's brittle bond (`biaxial --seed S`), "
-        f"seeds {', '.join(map(str, SEEDS))}. Every number and figure here is written by one command, "
+        " (the same fracture energy in tension and shear, the paper's rolling bond), and `biaxial --seed S --bond "
+        "softening --gf_n G --gf_s G --rolling softening --gf_r G` for G = "
+        + ", ".join(f"{g} J" for g in ROLLING_ENERGIES) + " (every bond softening, rolling too), against the "
+        f"paper's brittle bond (`biaxial --seed S`), seeds {', '.join(map(str, SEEDS))}. Every number and figure here is written by one command, "
         "`./examples/reproduction/softening.sh` (the runs go to `out/softening/`, two at a time under `nice`; a "
-        "finished run is not run again), from each run's `summary.json` and the columns of its "
+        "finished run, there or committed here with the same arguments, is not run again), from each run's `summary.json` and the columns of its "
         "`stress_strain.csv` kept under `img/softening/runs/`; the test `softening.study.page` checks that this "
         "page is what those files give.")
     add("")
@@ -227,14 +283,18 @@ def page(data):
         f"in these runs, so that energy is {e_peak(min(rnb)):.3f}-{e_peak(max(rnb)):.3f} J, and in shear "
         f"R_tb^2 / (2 K_s) = {law['rtb'] ** 2 / (2 * law['ks']):.3f} J. G_f = {FRACTURE_ENERGIES[0]} J is therefore "
         "brittle in tension wherever R_nb > "
-        f"{(2 * kn * float(FRACTURE_ENERGIES[0])) ** 0.5:.0f} N, and softens elsewhere. The rolling bond (Eq. 9, "
-        "Eq. 11) is the paper's in every run: a bond that fails in rolling breaks as before. The softening slope is "
+        f"{(2 * kn * float(FRACTURE_ENERGIES[0])) ** 0.5:.0f} N, and softens elsewhere. In the first family the rolling "
+        "bond is the paper's (Eq. 11): a bond that fails in rolling breaks as before. The softening slope is "
         "resolved by the contact's critical time step where G_f >= R_nb^2 / K_n "
         f"({2 * e_peak(min(rnb)):.3f}-{2 * e_peak(max(rnb)):.3f} J here; "
         "[laws/softening.md](laws/softening.md#validity-and-numerical-stability)): "
         + "; ".join(f"G_f = {g} J {resolved(float(g), 2 * e_peak(min(rnb)), 2 * e_peak(max(rnb)))}"
                     for g in FRACTURE_ENERGIES) + ". Where it is not, a bond snaps within a step or two while the "
-        "energy still closes (the energy residual below).")
+        "energy still closes (the energy residual below). The rolling bond's elastic energy at its strength, "
+        "(M_p - M_r)^2 / (2 K_r) with M_p - M_r = sqrt(3) R_nb B / 6 in compression and K_r = K_n B^2 / 12, is "
+        f"{e_roll(min(rnb)):.3f}-{e_roll(max(rnb)):.3f} J here (B = {1e3 * law['width']:.3f} mm), so every G_f^r "
+        "tried softens, and resolves its slope (G_f^r >= twice that) "
+        + ("at every R_nb." if float(ROLLING_ENERGIES[0]) >= 2 * e_roll(max(rnb)) else "where R_nb is low enough."))
     add("")
     add("## Results, mean ± sd of the seeds")
     add("")
@@ -258,8 +318,8 @@ def page(data):
             add(f"| {label(gf)} | 0 | | | | | | | | | | |")
             continue
         g = {k: [ran[n][k] for n in names] for k in ran[names[0]]}
-        cpu = [ran[name(gf, s)]["cpu"] / ran[name(None, s)]["cpu"] for s in SEEDS
-               if name(gf, s) in ran and name(None, s) in ran]
+        cpu = [ran[name(gf, s)]["cpu"] / ran[name(BRITTLE, s)]["cpu"] for s in SEEDS
+               if name(gf, s) in ran and name(BRITTLE, s) in ran]
         summary[gf] = ({k: statistics.fmean(v) for k, v in g.items()}, names, cpu)
         add(f"| {label(gf)} | {len(names)} | {pm(g['peak'], '.2f')} | {pm(g['peak_strain'], '.2f')} | "
             f"{pm(g['drop'], '.3f')} | {pm(g['residual'], '.3f')} | "
@@ -291,43 +351,51 @@ def page(data):
         f"the cracks still growing after the peak (here: more than {GROWING_SHARE} of the cracks at 15 % formed "
         "after the largest fall, not in it or before it), on every seed that ran.")
     add("")
-    base = summary.get(None)
-    for gf in FRACTURE_ENERGIES:
-        if gf not in summary:
-            add(f"- {label(gf)}: no run finished.")
-            continue
-        mean, names, cpu = summary[gf]
-        every = all(gradual(ran[n]) for n in names)
-        text = (f"- {label(gf)}: {'**gradual** on every seed' if every else 'not gradual on every seed'} "
-                f"({sum(gradual(ran[n]) for n in names)} of {len(names)}): largest fall {mean['drop']:.3f} of the "
-                f"peak, growing {mean['growing']:.2f}, residual at 12-15 % {mean['residual']:.3f} of the peak")
-        if base:
-            b = base[0]
-            text += (f"; against the brittle bond's {b['drop']:.3f}, {b['growing']:.2f} and {b['residual']:.3f}. "
-                     f"The peak is {mean['peak']:.2f} MPa ({100 * (mean['peak'] / b['peak'] - 1):+.1f} %), at "
-                     f"{mean['peak_strain']:.2f} % against {b['peak_strain']:.2f} %; {mean['c15']:.0f} cracks at "
-                     f"15 % against {b['c15']:.0f}; the bonds take E_b = {mean['e_bond']:.1f} J against "
-                     f"{b['e_bond']:.1f} J")
-            if cpu:
-                text += f"; CPU per particle step {statistics.fmean(cpu):.2f} x the brittle bond's"
-        add(text + ".")
-    add("")
-    shares = [(gf, summary[gf][0]["rolling"] / max(summary[gf][0]["c15"], 1)) for gf in GROUPS if gf in summary]
-    add("Which bonds fail: the softening parts soften the normal and tangential bonds only; a bond that fails in "
-        "rolling (Eqs. 9 and 11) breaks as the paper's does, releasing what it holds at once. The rolling breaks "
-        "are " + ", ".join(f"{100 * v:.0f} %" for _, v in shares) + " of the cracks at 15 % ("
-        + ", ".join(label(gf) for gf, _ in shares) + ").")
-    add("")
-    verdict(add, ran, summary)
-    add("")
+    base = summary.get(BRITTLE)
+    for rolls, energies in FAMILIES:
+        add("### Every bond softening, rolling too" if rolls else "### The normal and shear bonds softening")
+        add("")
+        for gf in ((g, rolls) for g in energies):
+            if gf not in summary:
+                add(f"- {label(gf)}: no run finished.")
+                continue
+            mean, names, cpu = summary[gf]
+            every = all(gradual(ran[n]) for n in names)
+            text = (f"- {label(gf)}: {'**gradual** on every seed' if every else 'not gradual on every seed'} "
+                    f"({sum(gradual(ran[n]) for n in names)} of {len(names)}): largest fall {mean['drop']:.3f} of the "
+                    f"peak, growing {mean['growing']:.2f}, residual at 12-15 % {mean['residual']:.3f} of the peak")
+            if base:
+                b = base[0]
+                text += (f"; against the brittle bond's {b['drop']:.3f}, {b['growing']:.2f} and {b['residual']:.3f}. "
+                         f"The peak is {mean['peak']:.2f} MPa ({100 * (mean['peak'] / b['peak'] - 1):+.1f} %), at "
+                         f"{mean['peak_strain']:.2f} % against {b['peak_strain']:.2f} %; {mean['c15']:.0f} cracks at "
+                         f"15 % against {b['c15']:.0f}; the bonds take E_b = {mean['e_bond']:.1f} J against "
+                         f"{b['e_bond']:.1f} J")
+                if cpu:
+                    text += f"; CPU per particle step {statistics.fmean(cpu):.2f} x the brittle bond's"
+            add(text + ".")
+        add("")
+        shares = [(gf, summary[gf][0]["rolling"] / max(summary[gf][0]["c15"], 1))
+                  for gf in (BRITTLE,) + tuple((g, rolls) for g in energies) if gf in summary]
+        add("Which bonds fail: "
+            + ("every bond softens, in tension, shear and rolling; " if rolls else
+               "the softening parts here soften the normal and tangential bonds only; a bond that fails in rolling "
+               "(Eq. 11) breaks as the paper's does, releasing what it holds at once; ")
+            + "the rolling breaks are " + ", ".join(f"{100 * v:.0f} %" for _, v in shares)
+            + " of the cracks at 15 % (" + ", ".join(label(gf) for gf, _ in shares) + ").")
+        add("")
+        verdict(add, ran, summary, rolls)
+        add("")
     add("## Figures")
     add("")
-    add("![largest fall, residual and cracks after the fall against G_f](img/softening/against_gf.svg)")
-    add("")
-    add("![deviatoric stress against axial strain](img/softening/stress_strain.svg)")
-    add("")
-    add("![microcracks against axial strain](img/softening/microcracks.svg)")
-    add("")
+    for rolls, _ in FAMILIES:
+        add(f"{family(rolls).capitalize()}:")
+        add("")
+        for what, alt in (("against_gf", "largest fall, residual and cracks after the fall against G_f"),
+                          ("stress_strain", "deviatoric stress against axial strain"),
+                          ("microcracks", "microcracks against axial strain")):
+            add(f"![{alt}, {family(rolls)}](img/softening/{figure(what, rolls)})")
+            add("")
     add("Crack pattern at 15 % axial strain, seed 1 (the biaxial's own picture, `microcracks_15.svg`):")
     add("")
     for gf in GROUPS:
@@ -379,7 +447,8 @@ def main():
         sys.exit("softening.py: usage: softening.py BIAXIAL OUT DOCS [--jobs N]")
     biaxial, out, docs = o.paths
     os.makedirs(out, exist_ok=True)
-    failed = run_all(biaxial, out, softening_runs(), o.jobs)
+    runs = {k: v for k, v in softening_runs().items() if not committed(docs, k, v)}
+    failed = run_all(biaxial, out, runs, o.jobs)
     copy_runs(out, docs)
     for path, text in write(docs).items():
         with open(path, "w") as f:

@@ -6,23 +6,34 @@ import sys
 
 from runs import run_one
 
-FRACTURE_ENERGIES = ("0.3", "1", "3", "10")  # G_f^n = G_f^s, J (1 m thickness)
+FRACTURE_ENERGIES = ("0.3", "1", "3", "10")  # G_f^n = G_f^s, J (1 m thickness): the normal and shear bonds soften
+ROLLING_ENERGIES = ("1", "3", "5", "10")  # G_f^n = G_f^s = G_f^r, J: the rolling bond softens too
 SEEDS = (1, 2, 3)
+BRITTLE = None  # the paper's bond
+# The groups of runs: the brittle bond, then (G, False) for the normal and shear bonds softening with G_f = G, then
+# (G, True) for every bond softening (rolling too) with G.
+GROUPS = (BRITTLE,) + tuple((g, False) for g in FRACTURE_ENERGIES) + tuple((g, True) for g in ROLLING_ENERGIES)
 
 
-def name(gf, seed):
-    """A run's folder: brittle_sS for the paper's bond (gf None), gfG_sS for a softening bond with G_f = G."""
-    return f"brittle_s{seed}" if gf is None else f"gf{gf}_s{seed}"
+def name(group, seed):
+    """A run's folder: brittle_sS, gfG_sS (the normal and shear bonds soften), gfrG_sS (the rolling bond too)."""
+    if group is BRITTLE:
+        return f"brittle_s{seed}"
+    gf, rolls = group
+    return f"gf{'r' if rolls else ''}{gf}_s{seed}"
+
+
+def arguments(group, seed):
+    if group is BRITTLE:
+        return ["--seed", str(seed)]
+    gf, rolls = group
+    args = ["--seed", str(seed), "--bond", "softening", "--gf_n", gf, "--gf_s", gf]
+    return args + (["--rolling", "softening", "--gf_r", gf] if rolls else [])
 
 
 def softening_runs():
     """name -> biaxial arguments, seed by seed (seed 1 first, so that a study cut short has whole seeds)."""
-    runs = {}
-    for s in SEEDS:
-        runs[name(None, s)] = ["--seed", str(s)]
-        for gf in FRACTURE_ENERGIES:
-            runs[name(gf, s)] = ["--seed", str(s), "--bond", "softening", "--gf_n", gf, "--gf_s", gf]
-    return runs
+    return {name(g, s): arguments(g, s) for s in SEEDS for g in GROUPS}
 
 
 def run_all(biaxial, out, runs, jobs):
