@@ -111,7 +111,8 @@ void add(const std::string& name, const char* scalar) {
 }
 
 /// The compositions: minimal (against the hand-written floor), full with and without the ledger, nonlinear,
-/// full_damped and softening (the softening bonds in place of the paper's), and the steps between them for the
+/// full_damped, softening (the softening bonds in place of the paper's) and softening_rolling (the rolling bond
+/// softening too), and the steps between them for the
 /// cost table (docs/performance.md).
 template <class T>
 void add_all(const char* scalar) {
@@ -127,6 +128,8 @@ void add_all(const char* scalar) {
       "BM_contact/full_damped", scalar);
   add<ContactLaw<T, SofteningNormal, SofteningTangential, SimplifiedRolling>, EnergyLedger<T>>("BM_contact/softening",
                                                                                                scalar);
+  add<ContactLaw<T, SofteningNormal, SofteningTangential, SofteningRolling>, EnergyLedger<T>>(
+      "BM_contact/softening_rolling", scalar);
 }
 
 }  // namespace
