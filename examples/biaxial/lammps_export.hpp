@@ -8,12 +8,13 @@
 #include <algorithm>
 #include <array>
 #include <cerrno>
-#include <cstdarg>
 #include <cstdio>
 #include <cstring>
 #include <string>
 #include <vector>
 
+#include "appendf.hpp"
+#include "lammps_data.hpp"
 #include "manifest.hpp"
 #include "options.hpp"
 #include "paths.hpp"
@@ -114,45 +115,33 @@ inline void check_export_folder(const std::string& dir, const std::string& out) 
                         " of this program lists it at its size (choose another folder, or remove it)");
 }
 
-namespace detail {
-[[gnu::format(printf, 2, 3)]] inline void append(std::string& to, const char* format, ...) {
-  char b[512];
-  va_list args;
-  va_start(args, format);
-  std::vsnprintf(b, sizeof b, format, args);
-  va_end(args);
-  to += b;
-}
-}  // namespace detail
-
 /// Writes DIR/sample.data (atom_style sphere: the box with room for the side walls to move out, the disks and
 /// their half-step velocities) and DIR/sample.lmp (equal-style variables of the run, read with `include`),
 /// then DIR/lammps_manifest.txt listing them (check_export_folder); each checked to the disk.
 inline void write_lammps_sample(const std::string& dir, const std::string& run_id, const LammpsSample& s,
                                 const LammpsRun& r) {
-  using detail::append;
+  using formats::appendf;
   const double width = s.right - s.left, height = s.top - s.bottom;
   double r_max = 0, r_min = s.disks.empty() ? 0 : s.disks.front().radius;
   for (const auto& d : s.disks) r_max = std::max(r_max, d.radius), r_min = std::min(r_min, d.radius);
   ::unlink((dir + "/" + lammps_manifest_name).c_str());  // its files are rewritten: a stop leaves them unproven
 
-  std::string data = "biaxial sample after stage 4 (bonds not yet installed): examples/lammps/in.biaxial.lmp\n\n";
-  append(data, "%zu atoms\n1 atom types\n\n", s.disks.size());
-  // The side walls move out as the sample dilates: half the width of room on each side.
-  append(data, "%.17g %.17g xlo xhi\n", s.left - 0.5 * width, s.right + 0.5 * width);
-  append(data, "%.17g %.17g ylo yhi\n", s.bottom - 0.05 * height, s.top + 0.05 * height);
-  append(data, "%.17g %.17g zlo zhi\n\nAtoms # sphere\n\n", -r_max, r_max);
+  formats::SphereData data{"biaxial sample after stage 4 (bonds not yet installed): examples/lammps/in.biaxial.lmp",
+                           1,
+                           // The side walls move out as the sample dilates: half the width of room on each side.
+                           s.left - 0.5 * width,
+                           s.right + 0.5 * width,
+                           s.bottom - 0.05 * height,
+                           s.top + 0.05 * height,
+                           -r_max,
+                           r_max,
+                           {}};
   // The density column is overwritten by `set density/disc` (LAMMPS reads it as a sphere's).
-  for (std::size_t i = 0; i < s.disks.size(); ++i)
-    append(data, "%zu 1 %.17g %.17g %.17g %.17g 0\n", i + 1, 2 * s.disks[i].radius, s.disks[i].density, s.disks[i].x,
-           s.disks[i].y);
-  data += "\nVelocities\n\n";
-  for (std::size_t i = 0; i < s.disks.size(); ++i)
-    append(data, "%zu %.17g %.17g 0 0 0 %.17g\n", i + 1, s.disks[i].vx, s.disks[i].vy, s.disks[i].spin);
-  plot::write_text_file(dir + "/sample.data", data);
+  for (const auto& d : s.disks) data.atoms.push_back({1, 2 * d.radius, d.density, d.x, d.y, d.vx, d.vy, d.spin});
+  plot::write_text_file(dir + "/sample.data", formats::lammps_sphere_data(data));
 
   std::string f = "# the biaxial run's settings for in.biaxial.lmp (SI units, 1 m thickness)\n";
-  const auto var = [&f](const char* name, double v) { append(f, "variable %s equal %.17g\n", name, v); };
+  const auto var = [&f](const char* name, double v) { appendf(f, "variable %s equal %.17g\n", name, v); };
   f += "variable pair string \"" + r.pair + "\"\n";
   var("density", s.disks.empty() ? 0 : s.disks.front().density);
   var("wall_kn", r.wall_kn);

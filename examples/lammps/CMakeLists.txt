@@ -30,9 +30,9 @@ target_include_directories(lmp_microcontact SYSTEM PRIVATE ${lammps_fmt})
 target_link_libraries(lmp_microcontact PRIVATE microcontact::microcontact microcontact_strict LAMMPS::lammps)
 
 # The packing of the LAMMPS tests and benchmark, and the library's own force loop on it (packing.hpp): a program of
-# the library alone.
+# the library and examples/formats (its data file).
 add_executable(lammps_packing packing.cpp)
-target_link_libraries(lammps_packing PRIVATE microcontact::microcontact microcontact_strict)
+target_link_libraries(lammps_packing PRIVATE formats microcontact::microcontact microcontact_strict)
 
 # The plugin needs lammpsplugin.h, which a LAMMPS built with -D PKG_PLUGIN=on installs beside its other headers
 # (or name its src/ folder). Debian's LAMMPS has no PLUGIN package: then only the driver is built.

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "lammps_data.hpp"
 #include "microcontact/microcontact.hpp"
 
 namespace microcontact::lammps::packing {
@@ -98,25 +99,20 @@ inline Packing generate(const Scene& s) {
   return p;
 }
 
-/// LAMMPS data file, atom_style sphere (id type diameter density x y z), with a Velocities section
-/// (id vx vy vz wx wy wz); every number with 17 significant digits, so both codes read the same doubles.
+/// LAMMPS data file, atom_style sphere, with a Velocities section (formats::lammps_sphere_data): every number with
+/// 17 significant digits, so both codes read the same doubles.
 inline void write_lammps_data(const std::string& path, const Packing& p, int types) {
+  formats::SphereData data{
+      "microcontact packing (examples/lammps/packing.hpp)", types, 0, p.lx, 0, p.ly, -0.5, 0.5, {}};
+  for (std::size_t k = 0; k < p.disks.size(); ++k) {
+    const Disk<double>& d = p.disks[k];
+    data.atoms.push_back({p.type[k], 2.0 * d.radius, p.density[k], d.position.x(), d.position.y(), d.velocity.x(),
+                          d.velocity.y(), d.spin});
+  }
   std::FILE* f = std::fopen(path.c_str(), "w");
   if (!f) throw std::runtime_error("cannot write " + path);
-  std::fprintf(f, "microcontact packing (examples/lammps/packing.hpp)\n\n%zu atoms\n%d atom types\n\n", p.disks.size(),
-               types);
-  std::fprintf(f, "0 %.17g xlo xhi\n0 %.17g ylo yhi\n-0.5 0.5 zlo zhi\n\nAtoms # sphere\n\n", p.lx, p.ly);
-  for (std::size_t k = 0; k < p.disks.size(); ++k) {
-    const Disk<double>& d = p.disks[k];
-    std::fprintf(f, "%zu %d %.17g %.17g %.17g %.17g 0\n", k + 1, p.type[k], 2.0 * d.radius, p.density[k],
-                 d.position.x(), d.position.y());
-  }
-  std::fprintf(f, "\nVelocities\n\n");
-  for (std::size_t k = 0; k < p.disks.size(); ++k) {
-    const Disk<double>& d = p.disks[k];
-    std::fprintf(f, "%zu %.17g %.17g 0 0 0 %.17g\n", k + 1, d.velocity.x(), d.velocity.y(), d.spin);
-  }
-  std::fclose(f);
+  const bool written = std::fputs(formats::lammps_sphere_data(data).c_str(), f) >= 0;
+  if (std::fclose(f) != 0 || !written) throw std::runtime_error("cannot write " + path);
 }
 
 /// Reads back what write_lammps_data wrote (ids must be 1..N).
