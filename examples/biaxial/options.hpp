@@ -18,6 +18,7 @@
 #include "microcontact/bond_strength.hpp"
 #include "microcontact/parameters.hpp"
 #include "microcontact/part_list.hpp"
+#include "number.hpp"
 
 namespace biaxial {
 
@@ -308,9 +309,8 @@ struct Parser {
     throw usage_error("option " + given + ": '" + text + "' must be " + range);
   }
   double parse_number(const std::string& text) {
-    char* end = nullptr;
-    const double v = std::strtod(text.c_str(), &end);
-    if (text.empty() || *end != '\0' || !std::isfinite(v))
+    double v = 0;
+    if (!formats::parse_number(text, v) || !std::isfinite(v))
       throw usage_error("option " + given + ": '" + text + "' is not a finite number");
     return v;
   }

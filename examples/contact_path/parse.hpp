@@ -1,10 +1,10 @@
 /// @brief Text helpers shared by the option parser and the CSV reader of contact_path (docs/contact_path.md).
 #pragma once
 
-#include <cerrno>
 #include <cstdio>
-#include <cstdlib>
 #include <string>
+
+#include "number.hpp"
 
 namespace contact_path {
 
@@ -36,14 +36,6 @@ inline std::string quote(const std::string& text, std::size_t limit = 80) {
   return q + "'";
 }
 
-/// True when all of `text` is one number (strtod syntax, so "nan" and "inf" parse too:
-/// callers that need a finite value check it). Overflow parses as +-inf.
-inline bool parse_number(const std::string& text, double& value) {
-  if (text.empty()) return false;
-  char* end = nullptr;
-  errno = 0;
-  value = std::strtod(text.c_str(), &end);
-  return end == text.c_str() + text.size();
-}
+using formats::parse_number;  // the numbers of options and CSV fields (examples/formats/number.hpp)
 
 }  // namespace contact_path

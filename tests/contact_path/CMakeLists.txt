@@ -3,7 +3,7 @@ if(NOT TARGET contact_path)
   return()  # the tool is built with the examples (MICROCONTACT_BUILD_EXAMPLES)
 endif()
 add_executable(contact_path_tests test_contact_path.cpp)
-target_link_libraries(contact_path_tests PRIVATE microcontact::microcontact microcontact_strict Catch2::Catch2WithMain)
+target_link_libraries(contact_path_tests PRIVATE formats microcontact::microcontact microcontact_strict Catch2::Catch2WithMain)
 target_compile_definitions(contact_path_tests PRIVATE
   CONTACT_PATH_EXE="$<TARGET_FILE:contact_path>"
   CONTACT_PATH_PATHS="${PROJECT_SOURCE_DIR}/examples/contact_path/paths"

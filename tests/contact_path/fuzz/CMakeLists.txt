@@ -4,7 +4,7 @@ add_executable(fuzz_contact_path fuzz_contact_path.cpp)
 target_include_directories(fuzz_contact_path PRIVATE ${PROJECT_SOURCE_DIR}/examples/contact_path)
 target_compile_options(fuzz_contact_path PRIVATE -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all)
 target_link_options(fuzz_contact_path PRIVATE -fsanitize=fuzzer,address,undefined)
-target_link_libraries(fuzz_contact_path PRIVATE microcontact::microcontact microcontact_strict)
+target_link_libraries(fuzz_contact_path PRIVATE formats microcontact::microcontact microcontact_strict)
 set(corpus ${CMAKE_CURRENT_BINARY_DIR}/corpus)  # new inputs go here; the bundled paths are only read
 file(MAKE_DIRECTORY ${corpus})
 add_test(NAME "fuzz: contact_path's reader and the laws, 10 s"

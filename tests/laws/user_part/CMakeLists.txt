@@ -4,7 +4,7 @@ if(NOT TARGET contact_path)
   return()
 endif()
 add_executable(contact_path_user_part ${PROJECT_SOURCE_DIR}/examples/contact_path/main.cpp)
-target_link_libraries(contact_path_user_part PRIVATE microcontact::microcontact microcontact_strict)
+target_link_libraries(contact_path_user_part PRIVATE formats microcontact::microcontact microcontact_strict)
 target_compile_definitions(contact_path_user_part PRIVATE
                            MICROCONTACT_USER_PARTS="${CMAKE_CURRENT_SOURCE_DIR}/user_parts.hpp")
 add_test(NAME microcontact_user_part
