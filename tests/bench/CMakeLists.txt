@@ -19,3 +19,5 @@ add_test(NAME "bench: the targets' rows of a partial run"
 set_tests_properties("bench: the targets' rows of a partial run" PROPERTIES
   PASS_REGULAR_EXPRESSION "`BM_contact/full/double`, 1e5 shuffled contacts: <= 4 ns per contact \\| 3.00 ns \\(n/a ns grouped by bond\\) \\| yes"
   FAIL_REGULAR_EXPRESSION "inf|nan")
+# The benchmarks' scripts reach into examples/ only for its shared folders, plot and formats (docs/README.md).
+add_test(NAME bench.folders COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/check_folders.py ${PROJECT_SOURCE_DIR})

@@ -115,9 +115,9 @@ if(TARGET biaxial)
                                           $<TARGET_FILE:biaxial> ${PROJECT_SOURCE_DIR}/docs/biaxial.md)
 endif()
 
-# The numbers of docs/biaxial.md and performance.md are filled from the committed default run (examples/biaxial/fill_docs.py).
+# The numbers of docs/biaxial.md and performance.md are filled from the committed default run (examples/formats/fill_docs.py).
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
-set(fill_docs ${PROJECT_SOURCE_DIR}/examples/biaxial/fill_docs.py)
+set(fill_docs ${PROJECT_SOURCE_DIR}/examples/formats/fill_docs.py)
 foreach(page biaxial performance)
   add_test(NAME biaxial.docs.numbers.${page}
            COMMAND Python3::Interpreter ${fill_docs} --check ${PROJECT_SOURCE_DIR}/docs/img/biaxial/summary.json
@@ -130,5 +130,3 @@ add_test(NAME biaxial.calibrate.step COMMAND Python3::Interpreter ${CMAKE_CURREN
 add_test(NAME softening.study.page COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/examples/reproduction/softening.py
                                            --check ${PROJECT_SOURCE_DIR}/docs)
 add_test(NAME softening.study.measures COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/test_softening_study.py)
-add_test(NAME biaxial.docs.fill_docs COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/test_fill_docs.py
-                                             ${fill_docs} ${CMAKE_CURRENT_BINARY_DIR}/fill_docs)
