@@ -45,8 +45,9 @@ if(MICROCONTACT_SANITIZE)
 endif()
 
 # The reference integrator dem2d (examples/dem2d) is one target, `dem2d`: the examples, the
-# integrator and stability tests and the benchmarks use it, so it is there when any of them is.
-if(MICROCONTACT_BUILD_EXAMPLES OR MICROCONTACT_BUILD_TESTS OR MICROCONTACT_BUILD_BENCH)
+# integrator and stability tests, the benchmarks and the LAMMPS host (its damping's declaration) use it, so it is
+# there when any of them is.
+if(MICROCONTACT_BUILD_EXAMPLES OR MICROCONTACT_BUILD_TESTS OR MICROCONTACT_BUILD_BENCH OR MICROCONTACT_BUILD_LAMMPS)
   add_subdirectory(examples/dem2d)
 endif()
 # The formats more than one example, test or benchmark writes or reads (examples/formats): one target, `formats`.

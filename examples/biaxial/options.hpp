@@ -15,6 +15,7 @@
 #include <utility>
 #include <vector>
 
+#include "dem2d/local_damping.hpp"
 #include "microcontact/bond_strength.hpp"
 #include "microcontact/parameters.hpp"
 #include "microcontact/part_list.hpp"
@@ -105,7 +106,7 @@ struct Options {
   double width = 0;  ///< contact width B, m; 0 = beta x mean radius
   double beta = 1.0;
   double inertial_number = 2.5e-4;
-  double damping = 0.3;    ///< Cundall's local damping coefficient (docs/search.md)
+  double damping = 0.3;    ///< Cundall's alpha: this scene's choice, not dem2d's default (--damping says why)
   double confining = 0.2;  ///< MPa
   double porosity = 0.16;
   double compaction_friction = microcontact::parameters::mu.default_value;  ///< Table 3's
@@ -158,7 +159,8 @@ struct Check {
 /// Every option, declared once. `v` is called with each declaration and the field it sets:
 ///   v.number(option, field, check), v.integer(option, field, lowest, highest[, word meaning 0]),
 ///   v.choice(option, field), v.part(option, field, PartList), v.switch_(option, field), v.folder(option, field).
-/// A law's parameter takes its name, unit, meaning and check from microcontact's table (law_option).
+/// A declared parameter (a law's, or the integrator's damping) takes its name, unit, meaning and check from its
+/// declaration (law_option).
 template <class O, class V>
 void declare_options(O& o, V&& v) {
   namespace mc = microcontact;
@@ -200,8 +202,8 @@ void declare_options(O& o, V&& v) {
   v.number(
       Option{"--inertial-number", "X", "1", "I reached if the mean stress fell to half the confinement: sets the rate"},
       o.inertial_number, Check{"in (0, 0.1]", [](double x) { return x > 0 && x <= 0.1; }});
-  v.number(Option{"--damping", "X", "1", "Cundall's local damping coefficient"}, o.damping,
-           Check{"in [0, 1)", [](double x) { return x >= 0 && x < 1; }});
+  v.law(law_option(dem2d::parameters::local_damping, "the search's choice for this scene (docs/search.md)"),
+        dem2d::parameters::local_damping, o.damping);
   v.number(Option{"--confining", "X", "MPa", "confining stress"}, o.confining,
            Check{"> 0", [](double x) { return x > 0; }});
   v.number(Option{"--porosity", "X", "1", "porosity the nominal disk sizes are scaled to (2D)"}, o.porosity,

@@ -27,7 +27,7 @@ set(styles pair_microcontact.cpp fix_microcontact_history.cpp compute_microconta
            fix_microcontact_damping.cpp)
 add_executable(lmp_microcontact lmp_microcontact.cpp ${styles})
 target_include_directories(lmp_microcontact SYSTEM PRIVATE ${lammps_fmt})
-target_link_libraries(lmp_microcontact PRIVATE microcontact::microcontact microcontact_strict LAMMPS::lammps)
+target_link_libraries(lmp_microcontact PRIVATE dem2d microcontact::microcontact microcontact_strict LAMMPS::lammps)
 
 # The packing of the LAMMPS tests and benchmark, and the library's own force loop on it (packing.hpp): a program of
 # the library and examples/formats (its data file).
@@ -44,7 +44,7 @@ if(lammps_plugin_header)
   add_library(microcontactplugin MODULE microcontact_plugin.cpp ${styles})
   set_target_properties(microcontactplugin PROPERTIES PREFIX "")
   target_include_directories(microcontactplugin SYSTEM PRIVATE ${lammps_fmt} ${lammps_plugin_header})
-  target_link_libraries(microcontactplugin PRIVATE microcontact::microcontact microcontact_strict LAMMPS::lammps)
+  target_link_libraries(microcontactplugin PRIVATE dem2d microcontact::microcontact microcontact_strict LAMMPS::lammps)
   message(STATUS "examples/lammps: the plugin microcontactplugin.so (lammpsplugin.h in ${lammps_plugin_header})")
 else()
   message(STATUS "examples/lammps: no lammpsplugin.h in ${lammps_includes} (LAMMPS without its PLUGIN package): "

@@ -8,6 +8,7 @@
 
 #include "atom.h"
 #include "comm.h"
+#include "dem2d/local_damping.hpp"
 #include "domain.h"
 #include "error.h"
 #include "modify.h"
@@ -18,7 +19,11 @@ namespace LAMMPS_NS {
 FixMicrocontactDamping::FixMicrocontactDamping(LAMMPS* lmp, int narg, char** arg) : Fix(lmp, narg, arg) {
   if (narg != 4) error->all(FLERR, "Illegal fix microcontact/damping command: fix ID group microcontact/damping ALPHA");
   alpha_ = utils::numeric(FLERR, arg[3], false, lmp);
-  if (!(alpha_ >= 0.0 && alpha_ < 1.0)) error->all(FLERR, "fix microcontact/damping: ALPHA must be in [0, 1)");
+  try {  // the range examples/dem2d declares for its damping, the same one
+    microcontact::require(dem2d::parameters::local_damping, alpha_);
+  } catch (const microcontact::invalid_parameter& e) {
+    error->all(FLERR, std::string("fix microcontact/damping: ALPHA: ") + e.what());
+  }
   scalar_flag = 1;
   global_freq = 1;
   extscalar = 0;  // already summed over processes

@@ -15,7 +15,7 @@
 namespace microcontact {
 
 /// The range a parameter's value must lie in.
-enum class Range { positive, non_negative, open_unit };
+enum class Range { positive, non_negative, open_unit, unit_from_zero };  ///< unit_from_zero: [0, 1)
 
 /// What a host does with a parameter: a `constant` is set once, in Parameters, before the law is built;
 /// a `scene` input (R_nb) is handed to the law each step (StepContext), a number, a host's variable or
@@ -92,7 +92,10 @@ class ParameterList {
 
 /// The text of a range, as error messages and help texts give it.
 constexpr const char* range_text(Range r) noexcept {
-  return r == Range::positive ? "finite and > 0" : r == Range::non_negative ? "finite and >= 0" : "in (0, 1)";
+  return r == Range::positive       ? "finite and > 0"
+         : r == Range::non_negative ? "finite and >= 0"
+         : r == Range::open_unit    ? "in (0, 1)"
+                                    : "in [0, 1)";
 }
 
 /// Throws invalid_parameter, naming the parameter, unless `v` is in its declared range.
@@ -100,7 +103,8 @@ template <class T>
 void require(const ParameterDeclaration& d, T v) {
   const bool ok = d.range == Range::positive       ? std::isfinite(v) && v > T(0)
                   : d.range == Range::non_negative ? std::isfinite(v) && v >= T(0)
-                                                   : v > T(0) && v < T(1);
+                  : d.range == Range::open_unit    ? v > T(0) && v < T(1)
+                                                   : v >= T(0) && v < T(1);
   if (!ok) throw invalid_parameter(d.name, double(v), detail::shortest(v), range_text(d.range));
 }
 

@@ -1,7 +1,7 @@
 # tests/biaxial: the grading and placement units, and the biaxial example end to end (quick mode).
 add_executable(biaxial_unit_tests test_grading.cpp test_behaviour.cpp test_options.cpp)
 target_include_directories(biaxial_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/examples/biaxial ${PROJECT_SOURCE_DIR}/examples/plot)
-target_link_libraries(biaxial_unit_tests PRIVATE formats microcontact::microcontact microcontact_strict Catch2::Catch2WithMain)
+target_link_libraries(biaxial_unit_tests PRIVATE dem2d formats microcontact::microcontact microcontact_strict Catch2::Catch2WithMain)
 catch_discover_tests(biaxial_unit_tests PROPERTIES FAIL_REGULAR_EXPRESSION "No tests ran")
 
 if(TARGET biaxial)

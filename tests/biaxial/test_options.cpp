@@ -101,3 +101,20 @@ TEST_CASE("biaxial options: a law's parameter is checked as the library declares
   CHECK_THROWS_WITH(parse({"--ledger", "yes"}), "option --ledger: 'yes' must be one of on|off");
   CHECK_THROWS_WITH(parse({"-h", "--help"}), Catch::Contains("given twice"));
 }
+
+TEST_CASE("biaxial options: --damping is checked as the integrator declares alpha and defaults to the scene's choice",
+          "[biaxial][options]") {
+  const auto& alpha = dem2d::parameters::local_damping;
+  CHECK_THROWS_WITH(parse({"--damping", "1"}), "option --damping: invalid parameter 'damping' = 1: must be in [0, 1)");
+  CHECK_THROWS_WITH(parse({"--damping", "-0.1"}), Catch::Contains("option --damping: invalid parameter 'damping'"));
+  CHECK(parse({"--damping", "0"}).damping == 0);
+  CHECK(parse({}).damping == Options{}.damping);
+  // The help line is the declaration's: its symbol, its meaning and its range, with why the scene's default differs.
+  const std::string help = usage_text();
+  const std::string line =
+      help.substr(help.find("  --damping "), help.find('\n', help.find("  --damping ")) - help.find("  --damping "));
+  CHECK_THAT(line, Catch::Contains(std::string(alpha.symbol) + ", " + alpha.meaning + ", in [0, 1)"));
+  CHECK_THAT(line, Catch::Contains("default 0.3"));
+  CHECK(Options{}.damping != alpha.default_value);  // a scene's choice, said in its help line
+  CHECK_THAT(line, Catch::Contains("docs/search.md"));
+}

@@ -6,6 +6,7 @@ add_executable(dem2d_integrator_tests
   test_packing.cpp
   test_allocation.cpp
   test_checkpoint.cpp
+  test_local_damping.cpp
 )
 target_link_libraries(dem2d_integrator_tests PRIVATE dem2d microcontact::microcontact microcontact_strict Catch2::Catch2)
 catch_discover_tests(dem2d_integrator_tests PROPERTIES FAIL_REGULAR_EXPRESSION "No tests ran")

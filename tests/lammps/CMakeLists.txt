@@ -26,6 +26,7 @@ foreach(refusal
         "units_lj;default;lj;requires units si .*not units lj"
         "wall_units_lj;wall;lj;fix microcontact/wall requires units si"
         "wall_kn_zero;wall_kn;si;fix microcontact/wall: invalid parameter 'kn' = 0: must be finite and > 0"
+        "damping_alpha;damping_alpha;si;fix microcontact/damping: ALPHA: invalid parameter 'damping' = 1: must be in .0, 1[)]"
         "cutoff;cutoff;si;cutoff must be >= 0"
         "partners;partners;si;partners must be at least 1"
         "history_words;history_words;si;Expected integer parameter instead of 'abc'"

@@ -6,6 +6,7 @@
 #include "dem2d/checkpoint.hpp"
 #include "dem2d/contact_list.hpp"
 #include "dem2d/energy.hpp"
+#include "dem2d/local_damping.hpp"
 #include "dem2d/microcrack.hpp"
 #include "dem2d/particles.hpp"
 #include "dem2d/wall.hpp"

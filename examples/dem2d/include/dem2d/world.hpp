@@ -14,6 +14,7 @@
 #include "dem2d/cell_list.hpp"
 #include "dem2d/contact_list.hpp"
 #include "dem2d/energy.hpp"
+#include "dem2d/local_damping.hpp"
 #include "dem2d/microcrack.hpp"
 #include "dem2d/particles.hpp"
 #include "dem2d/wall.hpp"
@@ -42,10 +43,11 @@ namespace dem2d {
 /// Scene settings. Changing them between steps is allowed.
 template <class T>
 struct Settings {
-  T thickness = T(1);                       ///< disk thickness, m (PFC2D's unit thickness)
-  T time_step = T(0);                       ///< s; 0: `safety` x critical_time_step(), fixed at the first step
-  T safety = T(0.2);                        ///< fraction of the critical step of the stiffest contact
-  T local_damping = T(0.7);                 ///< Cundall's alpha (PFC's default 0.7; 0 for energy tests)
+  T thickness = T(1);  ///< disk thickness, m (PFC2D's unit thickness)
+  T time_step = T(0);  ///< s; 0: `safety` x critical_time_step(), fixed at the first step
+  T safety = T(0.2);   ///< fraction of the critical step of the stiffest contact
+  /// Cundall's alpha, declared in local_damping.hpp (PFC's default 0.7; 0 for energy tests)
+  T local_damping = T(parameters::local_damping.default_value);
   Vector2<T> gravity = Vector2<T>::Zero();  ///< body force per unit mass, m/s^2
   T skin = T(0);                            ///< neighbour-list skin, m; 0: half the smallest radius
 };
