@@ -44,7 +44,8 @@ namespace {
 
 namespace mc = microcontact;
 
-/// The bonded law of --bond (the paper's, or softening) with a rolling part of microcontact::RollingParts.
+/// The bonded law of --bond (bond.hpp: a bonded normal part and its tangential part) with a rolling part of
+/// microcontact::RollingParts.
 template <template <class> class Normal, template <class> class Tangential, template <class> class Rolling>
 struct BondedWith {
   template <class T>
@@ -444,11 +445,12 @@ int with_ledger(const Options& o) {
 template <class T>
 int with_scalar(const Options& o) {
   return mc::RollingParts::visit(o.rolling, [&](auto part) {
-    if (o.bond == "softening")
-      return with_ledger<
-          BondedWith<mc::SofteningNormal, mc::SofteningTangential, decltype(part)::template part>::template law, T>(o);
-    return with_ledger<BondedWith<mc::BondedNormal, mc::BondedTangential, decltype(part)::template part>::template law,
-                       T>(o);
+    return BondParts::visit(o.bond, [&](auto normal) {
+      using Normal = decltype(normal);
+      return with_ledger<BondedWith<Normal::template part, BondTangential<Normal::template part>::template part,
+                                    decltype(part)::template part>::template law,
+                         T>(o);
+    });
   });
 }
 

@@ -15,6 +15,7 @@
 #include <utility>
 #include <vector>
 
+#include "bond.hpp"
 #include "dem2d/local_damping.hpp"
 #include "microcontact/bond_strength.hpp"
 #include "microcontact/parameters.hpp"
@@ -67,9 +68,6 @@ const char* to_string(E value) {
 /// the paper's 6.7 MPa (examples/reproduction/calibrate.sh, docs/reproduction.md); --particles auto is the
 /// true size of Fujian sand's grading.
 inline constexpr int calibrated_particles = 3243;
-
-/// The bonds --bond offers: the paper's (bonded normal and tangential parts) or the softening ones.
-using BondParts = microcontact::PartList<microcontact::BondedNormal, microcontact::SofteningNormal>;
 
 /// What --rnb takes: R_nb in the hosts' one syntax (microcontact::RnbSource), without a variable.
 struct RnbText {
@@ -479,9 +477,11 @@ inline Options parse_options(int argc, const char* const* argv) {
       throw usage_error("option " + std::string(rolling_only) + ": the contact width B is not read by --rolling " +
                         o.rolling + " (it is read by --rolling " +
                         microcontact::RollingParts::readers(microcontact::parameters::width) + ")");
-  for (const auto* softening_only : {&microcontact::parameters::gf_n, &microcontact::parameters::gf_s})
-    if (was_given((std::string("--") + softening_only->name).c_str()) && o.bond != "softening")
-      throw usage_error("option --" + std::string(softening_only->name) + ": G_f is read by --bond softening only");
+  for (const microcontact::ParameterDeclaration* d : microcontact::offered_parameters())  // the bonds' own
+    if (was_given(("--" + std::string(d->name)).c_str()) && !bond_readers(*d).empty() &&
+        !microcontact::reads(bond_law(o.bond, o.rolling)).contains(*d))
+      throw usage_error("option --" + std::string(d->name) + ": " + d->symbol + " is read by --bond " +
+                        bond_readers(*d) + " only");
   if (o.quick && !was_given("--particles")) o.particles = quick_particles;
   if (o.quick && !was_given("--inertial-number")) o.inertial_number = quick_inertial_number;
   for (const auto& [option, fraction] :

@@ -71,7 +71,7 @@ if(TARGET biaxial)
       "outoption|--out,--quick|option --out: '--quick' is not a folder's name (a folder whose name starts with '-' is written ./--quick)"
       "dtdigits|--dt-fraction,0.30000000000000004|option --dt-fraction: 0.30000000000000004 is beyond the largest fraction measured stable, 0.3 (add --force"
       "dtfraction1e9|--quick,--dt-fraction,1e-9|option --dt-fraction: 1e-09 makes the shearing take"
-      "gfbonded|--gf_n,2|option --gf_n: G_f is read by --bond softening only")
+      "gfbonded|--gf_n,2|option --gf_n: G_f^n is read by --bond softening only")
     string(REGEX MATCH "^([^|]*)\\|([^|]*)\\|(.*)$" matched "${case}")
     string(REPLACE "," ";" args "${CMAKE_MATCH_2}")
     add_test(NAME biaxial.bad_option.${CMAKE_MATCH_1}
@@ -130,3 +130,12 @@ add_test(NAME biaxial.calibrate.step COMMAND Python3::Interpreter ${CMAKE_CURREN
 add_test(NAME softening.study.page COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/examples/reproduction/softening.py
                                            --check ${PROJECT_SOURCE_DIR}/docs)
 add_test(NAME softening.study.measures COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/test_softening_study.py)
+
+# The options built with a user's own normal parts (MICROCONTACT_USER_PARTS): --bond offers the bonded one.
+add_executable(biaxial_user_bond_tests user_bond/test_user_bond.cpp)
+target_include_directories(biaxial_user_bond_tests PRIVATE ${PROJECT_SOURCE_DIR}/examples/biaxial)
+target_compile_definitions(biaxial_user_bond_tests PRIVATE
+                           MICROCONTACT_USER_PARTS="${CMAKE_CURRENT_SOURCE_DIR}/user_bond/user_parts.hpp")
+target_link_libraries(biaxial_user_bond_tests PRIVATE dem2d formats microcontact::microcontact microcontact_strict
+                                                      Catch2::Catch2WithMain)
+catch_discover_tests(biaxial_user_bond_tests PROPERTIES FAIL_REGULAR_EXPRESSION "No tests ran")

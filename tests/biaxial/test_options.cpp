@@ -96,7 +96,7 @@ TEST_CASE("biaxial options: a law's parameter is checked as the library declares
                     "option --rnb: 'eq12/bogus' must be one of a number >= 0 (N) or eq12/printed|cancelled|held");
   CHECK_THROWS_WITH(parse({"--rnb", "v_strength"}), Catch::Contains("option --rnb: 'v_strength' must be one of"));
   CHECK_NOTHROW(parse({"--rnb", "eq12/printed"}));
-  CHECK_THROWS_WITH(parse({"--gf_n", "2"}), "option --gf_n: G_f is read by --bond softening only");
+  CHECK_THROWS_WITH(parse({"--gf_n", "2"}), "option --gf_n: G_f^n is read by --bond softening only");
   CHECK_NOTHROW(parse({"--bond", "softening", "--gf_n", "2", "--gf_s", "3"}));
   CHECK_THROWS_WITH(parse({"--ledger", "yes"}), "option --ledger: 'yes' must be one of on|off");
   CHECK_THROWS_WITH(parse({"-h", "--help"}), Catch::Contains("given twice"));
