@@ -3,6 +3,7 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 #include <type_traits>
 
 #include "microcontact/parameters.hpp"
@@ -46,7 +47,7 @@ constexpr auto bond_tangential(microcontact::PartList<>) {
 }
 template <template <class> class N, template <class> class First, template <class> class... Rest>
 constexpr auto bond_tangential(microcontact::PartList<First, Rest...>) {
-  if constexpr (First<double>::bonded && microcontact::detail::same_name(N<double>::name, First<double>::name))
+  if constexpr (First<double>::bonded && std::string_view(N<double>::name) == First<double>::name)
     return microcontact::PartTag<First>{};
   else
     return bond_tangential<N>(microcontact::PartList<Rest...>{});

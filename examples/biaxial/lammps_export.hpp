@@ -126,16 +126,12 @@ inline void write_lammps_sample(const std::string& dir, const std::string& run_i
   for (const auto& d : s.disks) r_max = std::max(r_max, d.radius), r_min = std::min(r_min, d.radius);
   ::unlink((dir + "/" + lammps_manifest_name).c_str());  // its files are rewritten: a stop leaves them unproven
 
-  formats::SphereData data{"biaxial sample after stage 4 (bonds not yet installed): examples/lammps/in.biaxial.lmp",
-                           1,
-                           // The side walls move out as the sample dilates: half the width of room on each side.
-                           s.left - 0.5 * width,
-                           s.right + 0.5 * width,
-                           s.bottom - 0.05 * height,
-                           s.top + 0.05 * height,
-                           -r_max,
-                           r_max,
-                           {}};
+  formats::SphereData data;
+  data.title = "biaxial sample after stage 4 (bonds not yet installed): examples/lammps/in.biaxial.lmp";
+  // The side walls move out as the sample dilates: half the width of room on each side.
+  data.xlo = s.left - 0.5 * width, data.xhi = s.right + 0.5 * width;
+  data.ylo = s.bottom - 0.05 * height, data.yhi = s.top + 0.05 * height;
+  data.zlo = -r_max, data.zhi = r_max;
   // The density column is overwritten by `set density/disc` (LAMMPS reads it as a sphere's).
   for (const auto& d : s.disks) data.atoms.push_back({1, 2 * d.radius, d.density, d.x, d.y, d.vx, d.vy, d.spin});
   plot::write_text_file(dir + "/sample.data", formats::lammps_sphere_data(data));

@@ -102,8 +102,11 @@ inline Packing generate(const Scene& s) {
 /// LAMMPS data file, atom_style sphere, with a Velocities section (formats::lammps_sphere_data): every number with
 /// 17 significant digits, so both codes read the same doubles.
 inline void write_lammps_data(const std::string& path, const Packing& p, int types) {
-  formats::SphereData data{
-      "microcontact packing (examples/lammps/packing.hpp)", types, 0, p.lx, 0, p.ly, -0.5, 0.5, {}};
+  formats::SphereData data;
+  data.title = "microcontact packing (examples/lammps/packing.hpp)";
+  data.types = types;
+  data.xhi = p.lx, data.yhi = p.ly;  // from 0
+  data.zlo = -0.5, data.zhi = 0.5;
   for (std::size_t k = 0; k < p.disks.size(); ++k) {
     const Disk<double>& d = p.disks[k];
     data.atoms.push_back({p.type[k], 2.0 * d.radius, p.density[k], d.position.x(), d.position.y(), d.velocity.x(),
