@@ -15,9 +15,12 @@
 #include <utility>
 #include <vector>
 
+#include "bond.hpp"
+#include "dem2d/local_damping.hpp"
 #include "microcontact/bond_strength.hpp"
 #include "microcontact/parameters.hpp"
 #include "microcontact/part_list.hpp"
+#include "number.hpp"
 
 namespace biaxial {
 
@@ -66,9 +69,6 @@ const char* to_string(E value) {
 /// true size of Fujian sand's grading.
 inline constexpr int calibrated_particles = 3243;
 
-/// The bonds --bond offers: the paper's (bonded normal and tangential parts) or the softening ones.
-using BondParts = microcontact::PartList<microcontact::BondedNormal, microcontact::SofteningNormal>;
-
 /// What --rnb takes: R_nb in the hosts' one syntax (microcontact::RnbSource), without a variable.
 struct RnbText {
   static bool contains(const std::string& text) {
@@ -105,7 +105,7 @@ struct Options {
   double width = 0;  ///< contact width B, m; 0 = beta x mean radius
   double beta = 1.0;
   double inertial_number = 2.5e-4;
-  double damping = 0.3;    ///< Cundall's local damping coefficient (docs/search.md)
+  double damping = 0.3;    ///< Cundall's alpha: this scene's choice, not dem2d's default (--damping says why)
   double confining = 0.2;  ///< MPa
   double porosity = 0.16;
   double compaction_friction = microcontact::parameters::mu.default_value;  ///< Table 3's
@@ -158,7 +158,8 @@ struct Check {
 /// Every option, declared once. `v` is called with each declaration and the field it sets:
 ///   v.number(option, field, check), v.integer(option, field, lowest, highest[, word meaning 0]),
 ///   v.choice(option, field), v.part(option, field, PartList), v.switch_(option, field), v.folder(option, field).
-/// A law's parameter takes its name, unit, meaning and check from microcontact's table (law_option).
+/// A declared parameter (a law's, or the integrator's damping) takes its name, unit, meaning and check from its
+/// declaration (law_option).
 template <class O, class V>
 void declare_options(O& o, V&& v) {
   namespace mc = microcontact;
@@ -202,8 +203,8 @@ void declare_options(O& o, V&& v) {
   v.number(
       Option{"--inertial-number", "X", "1", "I reached if the mean stress fell to half the confinement: sets the rate"},
       o.inertial_number, Check{"in (0, 0.1]", [](double x) { return x > 0 && x <= 0.1; }});
-  v.number(Option{"--damping", "X", "1", "Cundall's local damping coefficient"}, o.damping,
-           Check{"in [0, 1)", [](double x) { return x >= 0 && x < 1; }});
+  v.law(law_option(dem2d::parameters::local_damping, "the search's choice for this scene (docs/search.md)"),
+        dem2d::parameters::local_damping, o.damping);
   v.number(Option{"--confining", "X", "MPa", "confining stress"}, o.confining,
            Check{"> 0", [](double x) { return x > 0; }});
   v.number(Option{"--porosity", "X", "1", "porosity the nominal disk sizes are scaled to (2D)"}, o.porosity,
@@ -311,9 +312,8 @@ struct Parser {
     throw usage_error("option " + given + ": '" + text + "' must be " + range);
   }
   double parse_number(const std::string& text) {
-    char* end = nullptr;
-    const double v = std::strtod(text.c_str(), &end);
-    if (text.empty() || *end != '\0' || !std::isfinite(v))
+    double v = 0;
+    if (!formats::parse_number(text, v) || !std::isfinite(v))
       throw usage_error("option " + given + ": '" + text + "' is not a finite number");
     return v;
   }
@@ -480,9 +480,11 @@ inline Options parse_options(int argc, const char* const* argv) {
       throw usage_error("option " + std::string(rolling_only) + ": the contact width B is not read by --rolling " +
                         o.rolling + " (it is read by --rolling " +
                         microcontact::RollingParts::readers(microcontact::parameters::width) + ")");
-  for (const auto* softening_only : {&microcontact::parameters::gf_n, &microcontact::parameters::gf_s})
-    if (was_given((std::string("--") + softening_only->name).c_str()) && o.bond != "softening")
-      throw usage_error("option --" + std::string(softening_only->name) + ": G_f is read by --bond softening only");
+  for (const microcontact::ParameterDeclaration* d : microcontact::offered_parameters())  // the bonds' own
+    if (was_given(("--" + std::string(d->name)).c_str()) && !bond_readers(*d).empty() &&
+        !microcontact::reads(bond_law(o.bond, o.rolling)).contains(*d))
+      throw usage_error("option --" + std::string(d->name) + ": " + d->symbol + " is read by --bond " +
+                        bond_readers(*d) + " only");
   if (was_given("--gf_r") && !microcontact::RollingParts::reads(o.rolling).contains(microcontact::parameters::gf_r))
     throw usage_error("option --gf_r: G_f^r is not read by --rolling " + o.rolling + " (it is read by --rolling " +
                       microcontact::RollingParts::readers(microcontact::parameters::gf_r) + ")");
