@@ -123,7 +123,9 @@ def measures(run):
 
 
 def gradual(m):
-    return m["drop"] < GRADUAL_DROP and m["growing"] > GROWING_SHARE
+    """A failure, and a gradual one: the peak more than 1 % of strain before the end of the test (a sample still
+    hardening at the end has not failed), the largest fall after it below GRADUAL_DROP, the cracks still growing."""
+    return m["peak_strain"] < m["strain_end"] - 1 and m["drop"] < GRADUAL_DROP and m["growing"] > GROWING_SHARE
 
 
 def figures(data, img):
@@ -347,8 +349,9 @@ def page(data):
     add("")
     add("## Does some fracture energy make the sample fail gradually?")
     add("")
-    add(f"Gradual, in this study: the largest fall within 1 % of strain below {GRADUAL_DROP} of the peak, and "
-        f"the cracks still growing after the peak (here: more than {GROWING_SHARE} of the cracks at 15 % formed "
+    add(f"Gradual, in this study: a peak more than 1 % of strain before the end of the test (a sample still "
+        f"hardening at 15 % has not failed), the largest fall within 1 % of strain after it below {GRADUAL_DROP} "
+        f"of the peak, and the cracks still growing after the peak (here: more than {GROWING_SHARE} of the cracks at 15 % formed "
         "after the largest fall, not in it or before it), on every seed that ran.")
     add("")
     base = summary.get(BRITTLE)

@@ -1,9 +1,9 @@
 #!/usr/bin/env python3
 """examples/reproduction/softening.py's measures on runs with a known answer: a run whose cracks all come in its
 largest fall has none growing after it; one whose cracks rise linearly from 2 % to 15 % with its largest fall
-starting at 5 % has 1 - 4/13 = 0.692 of them after the fall (5 % + 1 % = 6 %); gradual needs both a fall below
-0.3 of the peak and more than a quarter of the cracks after it (each alone is not enough). Exit 1 with the
-reasons."""
+starting at 5 % has 1 - 4/13 = 0.692 of them after the fall (5 % + 1 % = 6 %); gradual needs a peak more than
+1 % of strain before the end, a fall below 0.3 of the peak and more than a quarter of the cracks after it (each
+alone is not enough). Exit 1 with the reasons."""
 import os
 import sys
 
@@ -29,10 +29,11 @@ def main():
         problems.append(f"linear cracks: growing {growing_share(linear):.6f}, not {1 - 4 / 13:.6f}")
     if growing_share(run(lambda e: 0.0, 0.05)) != 0.0:
         problems.append("no cracks: growing is not 0")
-    problems += [f"gradual(fall {drop}, growing {grow}) is not {expected}"
-                 for drop, grow, expected in ((0.29, 0.26, True), (0.31, 0.9, False), (0.1, 0.2, False),
-                                              (0.3, 0.5, False))
-                 if gradual({"drop": drop, "growing": grow}) != expected]
+    problems += [f"gradual(peak at {peak} %, fall {drop}, growing {grow}) is not {expected}"
+                 for peak, drop, grow, expected in ((5, 0.29, 0.26, True), (5, 0.31, 0.9, False), (5, 0.1, 0.2, False),
+                                                    (5, 0.3, 0.5, False), (14.5, 0.0, 1.0, False),
+                                                    (13.9, 0.1, 0.5, True))
+                 if gradual({"peak_strain": peak, "strain_end": 15, "drop": drop, "growing": grow}) != expected]
     return problems
 
 
