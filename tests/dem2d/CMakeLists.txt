@@ -2,6 +2,7 @@ add_executable(dem2d_integrator_tests
   test_main.cpp
   test_impact.cpp
   test_wall.cpp
+  test_segment.cpp
   test_bonded.cpp
   test_packing.cpp
   test_allocation.cpp

@@ -25,7 +25,7 @@ void fields(A& a, Settings<T>& s) {
 }
 template <class A, class T>
 void fields(A& a, RigidWall<T>& w) {
-  a(w.point)(w.normal)(w.velocity)(w.servo)(w.length)(w.length_between);
+  a(w.point)(w.normal)(w.velocity)(w.servo)(w.length)(w.length_between)(w.segment)(w.share);
   a(w.force)(w.spring_force)(w.contacts)(w.work);
 }
 template <class A, class T>

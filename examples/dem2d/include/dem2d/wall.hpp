@@ -38,6 +38,12 @@ struct RigidWall {
   /// the distance between them (e.g. a side wall spans the gap between the platens), else `length`.
   T length = T(1);
   int length_between[2] = {-1, -1};
+  /// A segment: only the part between the fractions `share` of the gap between the walls `length_between`
+  /// names, measured from the first along its normal (which must lie along this wall), so that its ends
+  /// follow those walls. A disk whose centre projects inside touches the face; one beyond an end touches
+  /// the end point, along the line from it to the centre (docs/integrator.md, segments).
+  bool segment = false;
+  T share[2] = {T(0), T(1)};
 
   // Filled by the world each step.
   Vector2<T> force = Vector2<T>::Zero();  ///< force the particles exert on the wall this step, N

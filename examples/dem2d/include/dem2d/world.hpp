@@ -181,8 +181,9 @@ class World {
     const RigidWall<T>& wall = walls_.at(w);
     const int a = wall.length_between[0], b = wall.length_between[1];
     if (a < 0 || b < 0) return wall.length;
-    return std::abs(
+    const T gap = std::abs(
         (walls_.at(std::size_t(b)).point - walls_.at(std::size_t(a)).point).dot(walls_[std::size_t(a)].normal));
+    return wall.segment ? (wall.share[1] - wall.share[0]) * gap : gap;
   }
   /// Compressive stress on wall w from the last step, Pa.
   T wall_stress(std::size_t w) const { return walls_.at(w).stress(wall_length(w), settings_.thickness); }
@@ -243,6 +244,10 @@ class World {
   Loads apply(const Law& law, typename Law::State& s, const microcontact::ContactGeometry<T>& g, std::size_t i,
               std::size_t j, bool wall);
   void rebuild();
+  /// What disk i meets of wall w, moving with the last move: the face, or the nearer end point of a segment
+  /// whose face the disk's centre does not project onto (RigidWall::segment), with the normal from it to the
+  /// centre.
+  microcontact::Wall<T> surface(std::size_t i, std::size_t w) const;
   void pair_forces();
   void wall_forces();
   void move_walls(T dt);
@@ -309,6 +314,28 @@ void World<P, W, L>::rebuild() {
 }
 
 template <class P, class W, class L>
+microcontact::Wall<typename World<P, W, L>::T> World<P, W, L>::surface(std::size_t i, std::size_t w) const {
+  const RigidWall<T>& wall = walls_[w];
+  microcontact::Wall<T> face = wall.kinematic(moved_velocity_[w]);
+  if (!wall.segment) return face;
+  const std::size_t a = std::size_t(wall.length_between[0]), b = std::size_t(wall.length_between[1]);
+  const Vector2<T>& along = walls_[a].normal;  // the segment's tangent, from wall a towards wall b
+  const Vector2<T> centre(particles_.x[i], particles_.y[i]);
+  const T gap = (walls_[b].point - walls_[a].point).dot(along), at = (centre - walls_[a].point).dot(along);
+  const int end = at < wall.share[0] * gap ? 0 : at > wall.share[1] * gap ? 1 : -1;
+  if (end < 0) return face;
+  const T offset = (walls_[a].point - wall.point).dot(along) + wall.share[end] * gap;
+  microcontact::Wall<T> tip = face;
+  tip.point = wall.point + along * offset;
+  const Vector2<T> d = centre - tip.point;
+  if (d.norm() > T(0)) tip.normal = d.normalized();
+  // The end moves with the wall across and with its share of the gap along.
+  const T gap_rate = (moved_velocity_[b] - moved_velocity_[a]).dot(along);
+  tip.velocity += along * (moved_velocity_[a].dot(along) + wall.share[end] * gap_rate - face.velocity.dot(along));
+  return tip;
+}
+
+template <class P, class W, class L>
 template <class Law>
 typename World<P, W, L>::Loads World<P, W, L>::apply(const Law& law, typename Law::State& s,
                                                      const microcontact::ContactGeometry<T>& g, std::size_t i,
@@ -368,9 +395,12 @@ void World<P, W, L>::wall_forces() {
     RigidWall<T>& wall = walls_[w];
     const T gap = (Vector2<T>(p.x[i], p.y[i]) - wall.point).dot(wall.normal);
     if (gap >= p.radius[i] && idle(wall_law_, c.state)) continue;
-    const microcontact::ContactGeometry<T> g = microcontact::disk_wall(disk(i), wall.kinematic(moved_velocity_[w]), dt);
+    const microcontact::Wall<T> at = surface(i, w);
+    const microcontact::ContactGeometry<T> g = microcontact::disk_wall(disk(i), at, dt);
     const Loads loads = apply(wall_law_, c.state, g, i, w, true);
     wall.force -= loads.total.force_i;
+    // E_w of a segment's end where it moves otherwise than the wall (move_walls books the wall's velocity).
+    if (wall.segment) wall.work += double(loads.total.force_i.dot(at.velocity - moved_velocity_[w]) * dt);
     if constexpr (W::DampingPart::present) {
       const microcontact::Response<T> spring{wall_law_.normal_force(c.state), wall_law_.shear_force(c.state),
                                              wall_law_.moment(c.state), microcontact::Failure::none};
@@ -555,6 +585,9 @@ std::string World<P, W, L>::inconsistency() const {
   for (const RigidWall<T>& w : walls_)
     for (const int k : w.length_between)
       if (k < -1 || k >= long(walls)) return "a wall's length_between names no wall";
+  for (const RigidWall<T>& w : walls_)
+    if (w.segment && (w.length_between[0] < 0 || w.length_between[1] < 0 || !(w.share[0] < w.share[1])))
+      return "a segment's length_between names no two walls or its share is empty";
   for (const auto& c : pairs_.contacts())
     if (c.i >= c.j || c.j >= n) return "a disk-disk contact names no disk";
   for (const auto& c : wall_contacts_.contacts())
