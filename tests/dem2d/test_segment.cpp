@@ -34,13 +34,15 @@ double kn() { return Frictionless{}.normal_stiffness(); }
 // A disk whose centre projects inside the segment meets its face, F = K_n u_n along the wall's normal; one
 // whose centre projects beyond it and lies farther than its radius from the end meets nothing (an infinite
 // wall would push it); one within its radius of the end meets the end point, F = K_n (r - |c - e|) along
-// (c - e) / |c - e|. The segment's stress is over its own length, (hi - lo) x the gap.
+// (c - e) / |c - e|; one behind it (come through the opening between two segments) meets its back,
+// F = K_n (r - |gap|) away from the face. The segment's stress is over its own length, (hi - lo) x the gap.
 TEST_CASE("segment: a disk inside, outside and at the end of its extent", "[wall][segment]") {
   SegmentWorld world = segment_scene(0.25, 0.5);
   const double overlap = 1e-6, gx = 0.6 * radius, gy = 0.5 * radius;  // the third disk: 0.78 r from the end
   world.add_disk(radius - overlap, 0.375 * height, radius, density);  // inside
   world.add_disk(radius - overlap, 0.75 * height, radius, density);   // beyond, far from the end
   world.add_disk(gx, 0.5 * height + gy, radius, density);             // beyond, near the end (0, height / 2)
+  world.add_disk(-0.5 * radius, 0.3 * height, radius, density);       // behind, inside: meets the back
   world.step();
   const auto& p = world.particles();
   const double m = p.mass[0], dt = world.time_step();
@@ -50,10 +52,12 @@ TEST_CASE("segment: a disk inside, outside and at the end of its extent", "[wall
   const double distance = std::hypot(gx, gy), force = kn() * (radius - distance);
   CHECK_THAT(p.vx[2] * m / dt, WithinRel(force * gx / distance, 1e-9));
   CHECK_THAT(p.vy[2] * m / dt, WithinRel(force * gy / distance, 1e-9));
-  CHECK(world.walls()[2].contacts == 2);
+  CHECK_THAT(p.vx[3] * m / dt, WithinRel(-kn() * 0.5 * radius, 1e-9));  // pushed back, K_n (r - |gap|)
+  CHECK(p.vy[3] == 0);
+  CHECK(world.walls()[2].contacts == 2);  // the back pulls the wall along its normal: not a compressive contact
   CHECK_THAT(world.wall_length(2), WithinRel(0.25 * height, 1e-12));
   CHECK_THAT(world.wall_stress(2),
-             WithinRel(kn() * (overlap + (radius - distance) * gx / distance) / (0.25 * height), 1e-9));
+             WithinRel(kn() * (overlap + (radius - distance) * gx / distance - 0.5 * radius) / (0.25 * height), 1e-9));
 }
 
 // A disk held in a channel between the segment and a fixed wall slides off the segment's end: the force

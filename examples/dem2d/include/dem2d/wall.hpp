@@ -40,8 +40,8 @@ struct RigidWall {
   int length_between[2] = {-1, -1};
   /// A segment: only the part between the fractions `share` of the gap between the walls `length_between`
   /// names, measured from the first along its normal (which must lie along this wall), so that its ends
-  /// follow those walls. A disk whose centre projects inside touches the face; one beyond an end touches
-  /// the end point, along the line from it to the centre (docs/integrator.md, segments).
+  /// follow those walls. A disk whose centre projects inside touches the face (the back, from behind); one
+  /// beyond an end touches the end point, along the line from it to the centre (docs/integrator.md, segments).
   bool segment = false;
   T share[2] = {T(0), T(1)};
 

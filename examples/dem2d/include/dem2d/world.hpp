@@ -244,9 +244,9 @@ class World {
   Loads apply(const Law& law, typename Law::State& s, const microcontact::ContactGeometry<T>& g, std::size_t i,
               std::size_t j, bool wall);
   void rebuild();
-  /// What disk i meets of wall w, moving with the last move: the face, or the nearer end point of a segment
-  /// whose face the disk's centre does not project onto (RigidWall::segment), with the normal from it to the
-  /// centre.
+  /// What disk i meets of wall w, moving with the last move: the face, or for a segment (RigidWall::segment)
+  /// the nearer end point where the disk's centre does not project onto it, with the normal from it to the
+  /// centre, and its back where the centre is behind it.
   microcontact::Wall<T> surface(std::size_t i, std::size_t w) const;
   void pair_forces();
   void wall_forces();
@@ -323,7 +323,12 @@ microcontact::Wall<typename World<P, W, L>::T> World<P, W, L>::surface(std::size
   const Vector2<T> centre(particles_.x[i], particles_.y[i]);
   const T gap = (walls_[b].point - walls_[a].point).dot(along), at = (centre - walls_[a].point).dot(along);
   const int end = at < wall.share[0] * gap ? 0 : at > wall.share[1] * gap ? 1 : -1;
-  if (end < 0) return face;
+  if (end < 0) {
+    // A line touched from either side: a disk that came behind it through the opening between two segments
+    // meets its back, as it met the end on the way.
+    if ((centre - wall.point).dot(wall.normal) < T(0)) face.normal = -face.normal;
+    return face;
+  }
   const T offset = (walls_[a].point - wall.point).dot(along) + wall.share[end] * gap;
   microcontact::Wall<T> tip = face;
   tip.point = wall.point + along * offset;
