@@ -26,7 +26,7 @@
 namespace biaxial {
 
 inline constexpr std::array<char, 8> checkpoint_magic{'B', 'I', 'A', 'X', 'I', 'A', 'L', 'C'};
-inline constexpr std::uint32_t checkpoint_version = 3;
+inline constexpr std::uint32_t checkpoint_version = 4;
 
 /// Who the checkpoint belongs to: read first, to rebuild the options before the World is made.
 struct RunHeader {

@@ -218,9 +218,12 @@ Json behaviour_json(const World& world, const Shearing& sh, const Preparation& p
   }
   const std::vector<Point2> centres = disk_centres(world);
   const Band band = densest_band(cracks, centres, 4 * 2 * prep.mean_radius);
-  std::array<long, 4> touching{};
+  std::vector<long> by_wall(world.walls().size(), 0);
   for (const auto& c : world.wall_contacts())
-    if (world.wall_law().normal_force(c.state) > T(0)) ++touching[c.j];
+    if (world.wall_law().normal_force(c.state) > T(0)) ++by_wall[c.j];
+  std::array<long, 4> touching{};  // by side: a side's segments count as its wall
+  for (WallIndex s : {bottom, top, left, right})
+    for (std::size_t k : side(world, s)) touching[s] += by_wall[k];
   Json behaviour;
   behaviour.add("axial_strain_at_peak", sh.rows[peak].axial_strain);
   behaviour.add("residual_share_12_15", shape.residual_share);

@@ -30,6 +30,7 @@ enum class Scalar { float64, float32 };
 enum class Stiffness { contact, particle };     ///< what Table 3's 6.2e8 N/m is (docs/biaxial.md, conventions)
 enum class EtaHolds { ks, kn };                 ///< which stiffness stays at 6.2e8 N/m when eta changes
 enum class FloaterRule { remove, grow, keep };  ///< floating disks before bonding (--floaters, --floater-contacts)
+enum class SideWalls { rigid, segmented };      ///< the lateral boundary in shearing (--side-walls)
 
 /// The names of an enumeration's values on the command line, in summary.json and in the checkpoint.
 template <class E>
@@ -52,6 +53,12 @@ template <>
 struct Choices<FloaterRule> {
   static constexpr std::array<std::pair<const char*, FloaterRule>, 3> list{
       {{"delete", FloaterRule::remove}, {"grow", FloaterRule::grow}, {"keep", FloaterRule::keep}}};
+};
+
+template <>
+struct Choices<SideWalls> {
+  static constexpr std::array<std::pair<const char*, SideWalls>, 2> list{
+      {{"rigid", SideWalls::rigid}, {"segmented", SideWalls::segmented}}};
 };
 
 template <class E, class = decltype(Choices<E>::list)>
@@ -111,6 +118,8 @@ struct Options {
   FloaterRule floaters = FloaterRule::remove;
   int floater_contacts = 2;   ///< a disk with fewer contacts floats (PFC: 3; docs/biaxial.md, floaters)
   double stop_past_peak = 0;  ///< axial strain past the peak at which the run ends (0: run to --strain-end)
+  SideWalls side_walls = SideWalls::rigid;  ///< the paper's full-height walls, or segments (docs/biaxial.md)
+  int side_segments = 8;                    ///< with segmented side walls: about 10 mean diameters each
   std::uint64_t confinement_steps = 400000;
   bool force = false;
   std::uint64_t checkpoint_every = 0;
@@ -125,6 +134,10 @@ struct Options {
 /// The largest --dt-fraction (and --prepare-dt-fraction) measured stable: the biaxial sweep ran
 /// 0.05 to 0.3 with energy residuals <= 1e-4 (docs/img/biaxial_sweep/sweep.md); at 1 the run blows up.
 inline constexpr double stable_dt_fraction = 0.3;
+
+/// The most segments a side: a segment of the paper's 80 mm box stays longer than the largest grain
+/// (1.42 mm) to 15 % of axial strain (68 mm / 40).
+inline constexpr int max_side_segments = 40;
 
 /// --quick: a look at the test, not a rate-converged run (what it sets unless given).
 inline constexpr int quick_particles = 1000;
@@ -214,6 +227,11 @@ void declare_options(O& o, V&& v) {
   v.number(Option{"--stop-past-peak", "X", "1",
                   "end the run this axial strain past the largest deviatoric stress so far (0: at --strain-end)"},
            o.stop_past_peak, Check{"in [0, 0.3]", [](double x) { return x >= 0 && x <= 0.3; }});
+  v.choice(Option{"--side-walls", "B", "",
+                  "the side walls in shearing: the paper's rigid ones, or segments each on its own servo"},
+           o.side_walls);
+  v.integer(Option{"--side-segments", "N", "", "segments per side", true, "with --side-walls segmented"},
+            o.side_segments, 2, max_side_segments);
   v.integer(Option{"--confinement-steps", "N", "", "step budget of each servo stage of the preparation"},
             o.confinement_steps, 2000, 1e8);
   v.switch_(Option{"--force", "", "",
@@ -229,6 +247,11 @@ void declare_options(O& o, V&& v) {
 
 namespace detail {
 inline std::string shortest(double v) { return microcontact::detail::shortest(v); }
+
+/// An integer option's bound in digits (2^64, a double's nearest to the largest 64-bit integer, stands for it).
+inline std::string digits(double v) {
+  return v >= 18446744073709551615.0 ? "18446744073709551615" : std::to_string((unsigned long long)v);
+}
 
 /// A field's text, as --help, the fingerprint and the JSON give it.
 inline std::string text(double v) { return shortest(v); }
@@ -341,7 +364,7 @@ struct Parser {
     char* end = nullptr;
     errno = 0;
     const unsigned long long v = std::strtoull(text.c_str(), &end, 10);
-    const std::string range = "an integer in [" + shortest(lowest) + ", " + shortest(highest) + "]" +
+    const std::string range = "an integer in [" + digits(lowest) + ", " + digits(highest) + "]" +
                               (word ? std::string(" or ") + word : std::string());
     if (text.empty() || *end != '\0' || text.find_first_not_of("0123456789") != std::string::npos || errno == ERANGE ||
         double(v) < lowest || double(v) > highest)
@@ -480,6 +503,8 @@ inline Options parse_options(int argc, const char* const* argv) {
   for (const auto* softening_only : {&microcontact::parameters::gf_n, &microcontact::parameters::gf_s})
     if (was_given((std::string("--") + softening_only->name).c_str()) && o.bond != "softening")
       throw usage_error("option --" + std::string(softening_only->name) + ": G_f is read by --bond softening only");
+  if (was_given("--side-segments") && o.side_walls != SideWalls::segmented)
+    throw usage_error("option --side-segments: the segments are read by --side-walls segmented only");
   if (o.quick && !was_given("--particles")) o.particles = quick_particles;
   if (o.quick && !was_given("--inertial-number")) o.inertial_number = quick_inertial_number;
   for (const auto& [option, fraction] :

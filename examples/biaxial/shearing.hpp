@@ -99,7 +99,7 @@ Snapshot snapshot(const World& world, double strain) {
   Snapshot s;
   s.strain = strain;
   const auto& w = world.walls();
-  s.left = double(w[left].point.x()), s.right = double(w[right].point.x());
+  s.left = side_place(world, left), s.right = side_place(world, right);  // the segments' mean places
   s.bottom = double(w[bottom].point.y()), s.top = double(w[top].point.y());
   const auto& p = world.particles();
   s.disks.reserve(p.size());
@@ -144,10 +144,13 @@ Shearing shear(World& world, const Options& o, double d_mean, double density, St
     // The side walls' servo (PFC's gain, dem2d::Servo) capped only by what keeps the step stable: a
     // wall moves at most `side_wall_step` of the smallest radius per step, so that it can follow the
     // sample's bulge after the peak and hold sigma_3 (a cap tied to the strain rate made it a ram).
+    // Segmented side walls (--side-walls segmented) replace the rigid ones here, at the place and servo the
+    // preparation left them: each segment is servo-held on its own, under the same gain and cap.
     for (std::size_t s : {std::size_t(left), std::size_t(right)}) {
       w[s].servo.target_stress = T(sigma_c);
       w[s].servo.max_speed = T(side_wall_step * smallest_radius(world) / double(world.settings().time_step));
     }
+    if (o.side_walls == SideWalls::segmented) segment_side_walls(world, o.side_segments);
     world.reset_energy();
     out.rnb_min = 1e300, out.rnb_max = 0;
     out.started = true;
@@ -182,9 +185,10 @@ Shearing shear(World& world, const Options& o, double d_mean, double density, St
     r.e_residual = e.residual();
     r.rnb = double(strength(T(strain)));
     r.sigma_3_mpa = b.sigma_lateral * 1e-6;
-    for (std::size_t s : {std::size_t(left), std::size_t(right)})
-      r.side_wall_speed_share =
-          std::max(r.side_wall_speed_share, std::abs(double(w[s].velocity.x())) / double(w[s].servo.max_speed));
+    for (WallIndex s : {left, right})
+      for (std::size_t k : side(world, s))
+        r.side_wall_speed_share =
+            std::max(r.side_wall_speed_share, std::abs(double(w[k].velocity.x())) / double(w[k].servo.max_speed));
     out.rows.push_back(r);
     out.cracks_by_mode.push_back(world.failures());
     if (b.mean_stress() > 0)

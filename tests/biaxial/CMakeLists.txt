@@ -15,6 +15,14 @@ if(TARGET biaxial)
   add_test(NAME biaxial.quick.outputs COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/check_outputs.py
                                               ${quick_out} 0.01 1e-3)
   set_tests_properties(biaxial.quick.outputs PROPERTIES FIXTURES_REQUIRED biaxial_quick)
+  # The same between segmented side walls, each segment on its own servo (sigma_3, their mean, held after the peak).
+  add_test(NAME biaxial.quick.segmented.run COMMAND $<TARGET_FILE:biaxial> --quick --side-walls segmented
+                                                    --out ${quick_out}_segmented)
+  set_tests_properties(biaxial.quick.segmented.run PROPERTIES FIXTURES_SETUP biaxial_quick_segmented TIMEOUT 600)
+  add_test(NAME biaxial.quick.segmented.outputs COMMAND Python3::Interpreter
+                                                        ${CMAKE_CURRENT_SOURCE_DIR}/check_outputs.py
+                                                        ${quick_out}_segmented 0.01 1e-3)
+  set_tests_properties(biaxial.quick.segmented.outputs PROPERTIES FIXTURES_REQUIRED biaxial_quick_segmented)
   # A run stopped sooner has the same rows as the first part of a longer one (check_prefix.py).
   add_test(NAME biaxial.quick.shorter_run COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/check_prefix.py
                                                   $<TARGET_FILE:biaxial> ${quick_out} ${quick_out}_to2)
@@ -25,7 +33,11 @@ if(TARGET biaxial)
           "--dt-fraction;0.5;--dt-fraction: 0.5 is beyond the largest fraction measured stable, 0.3 (add --force"
           "--prepare-dt-fraction;1;--prepare-dt-fraction: 1 is beyond" "--seed;99999999999999999999999;--seed"
           "--seed;+5;--seed" "--floaters;shrink;--floaters: 'shrink' must be one of delete|grow|keep"
-          "--compaction-friction;-0.1;--compaction-friction" "--eta;1e308;option --eta (K_n = eta x K_s): invalid parameter 'kn' = inf")
+          "--compaction-friction;-0.1;--compaction-friction"
+          "--side-walls;membrane;--side-walls: 'membrane' must be one of rigid|segmented"
+          "--side-segments;1;--side-segments: '1' must be an integer in [2, 40]"
+          "--side-segments;41;--side-segments: '41' must be an integer in [2, 40]"
+          "--side-segments;4.5;--side-segments: '4.5' must be an integer in [2, 40]" "--eta;1e308;option --eta (K_n = eta x K_s): invalid parameter 'kn' = inf")
     list(GET case 0 option)
     list(GET case 1 value)
     list(GET case 2 named)
@@ -71,7 +83,9 @@ if(TARGET biaxial)
       "outoption|--out,--quick|option --out: '--quick' is not a folder's name (a folder whose name starts with '-' is written ./--quick)"
       "dtdigits|--dt-fraction,0.30000000000000004|option --dt-fraction: 0.30000000000000004 is beyond the largest fraction measured stable, 0.3 (add --force"
       "dtfraction1e9|--quick,--dt-fraction,1e-9|option --dt-fraction: 1e-09 makes the shearing take"
-      "gfbonded|--gf_n,2|option --gf_n: G_f is read by --bond softening only")
+      "gfbonded|--gf_n,2|option --gf_n: G_f is read by --bond softening only"
+      "segmentsrigid|--side-segments,8|option --side-segments: the segments are read by --side-walls segmented only"
+      "segmentsrigidnamed|--side-walls,rigid,--side-segments,8|option --side-segments: the segments are read by")
     string(REGEX MATCH "^([^|]*)\\|([^|]*)\\|(.*)$" matched "${case}")
     string(REPLACE "," ";" args "${CMAKE_MATCH_2}")
     add_test(NAME biaxial.bad_option.${CMAKE_MATCH_1}
@@ -130,5 +144,10 @@ add_test(NAME biaxial.calibrate.step COMMAND Python3::Interpreter ${CMAKE_CURREN
 add_test(NAME softening.study.page COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/examples/reproduction/softening.py
                                            --check ${PROJECT_SOURCE_DIR}/docs)
 add_test(NAME softening.study.measures COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/test_softening_study.py)
+# docs/boundary_study.md and its figures are what examples/reproduction/boundary.py writes from the committed runs
+# (docs/img/boundary/runs), and its measure of the lateral servo on runs with a known answer.
+add_test(NAME boundary.study.page COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/examples/reproduction/boundary.py
+                                          --check ${PROJECT_SOURCE_DIR}/docs)
+add_test(NAME boundary.study.measures COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/test_boundary_study.py)
 add_test(NAME biaxial.docs.fill_docs COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/test_fill_docs.py
                                              ${fill_docs} ${CMAKE_CURRENT_BINARY_DIR}/fill_docs)
