@@ -92,6 +92,16 @@ def stats(values):
     return m, sd
 
 
+def plus_minus(values, fmt):
+    """"mean ± sd" of the values, each as format(v, fmt)."""
+    return "{} ± {}".format(*(format(v, fmt) for v in stats(values)))
+
+
+def columns(measured, names):
+    """measure -> its values over the named runs, from name -> {measure: value}."""
+    return {k: [measured[n][k] for n in names] for k in measured[names[0]]}
+
+
 def over_seeds(runs, f):
     """Mean and standard deviation of a measure over the runs of a group."""
     return stats([f(r) for r in runs])

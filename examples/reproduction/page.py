@@ -79,8 +79,9 @@ def cannot_reach(study, add):
         "barely dilates; the box does because blocks slide apart against the stress-controlled walls, which, rigid "
         "and full-height, follow the first bulge and leave voids beside the rest "
         f"({walls[0]:.0f} ± {walls[1]:.0f} disks still press on them at 15 %). The walls now hold sigma_3 at 0.2 MPa "
-        "after the peak (`sigma_3_mpa` in the CSV); segmented side walls or a bonded membrane, the lateral "
-        "boundaries PFC2D practice uses, are not built here.")
+        "after the peak (`sigma_3_mpa` in the CSV). Segmented side walls, each segment on its own servo, are "
+        "offered beside them (`--side-walls segmented`, [biaxial.md](biaxial.md#side-walls-rigid-or-segmented)); "
+        "what each boundary gives on this sample over three seeds: [boundary_study.md](boundary_study.md).")
     pr, ca = data["eq12_printed_s1"], data["eq12_cancelled_s1"]
     b1 = data["base_s1"]
 

@@ -11,22 +11,15 @@ usage: softening.py BIAXIAL OUT DOCS [--jobs N]   run (or reuse: a run in OUT wi
 
 A run that is missing or failed is named on the page; the page is written from the runs that finished. --check
 also refuses a figure that is not well-formed SVG."""
-import argparse
-import csv
-import difflib
-import json
 import math
 import os
-import shutil
 import statistics
 import sys
-import tempfile
-import xml.dom.minidom
-import xml.parsers.expat
 
 from figures import group_plot
-from measures import at_strain, stats
-from softening_runs import FRACTURE_ENERGIES, SEEDS, name, run_all, softening_runs
+from measures import at_strain, columns, plus_minus
+from softening_runs import FRACTURE_ENERGIES, SEEDS, name, softening_runs
+from study_pages import Study, main
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "plot"))
 import plot  # noqa: E402 (examples/plot: CSV tables, SVG line plots)
@@ -41,47 +34,6 @@ PAGE = "softening_study.md"
 
 def label(gf):
     return "brittle (paper)" if gf is None else f"G_f = {gf} J"
-
-
-def thin(src, dst):
-    """Copies a run's stress_strain.csv keeping COLUMNS, each value as the run wrote it."""
-    with open(src) as f:
-        rows = list(csv.DictReader(line for line in f if not line.startswith("#")))
-    with open(dst, "w", newline="") as f:
-        w = csv.writer(f, lineterminator="\n")
-        w.writerow(COLUMNS)
-        for r in rows:
-            w.writerow([r[c] for c in COLUMNS])
-
-
-def copy_runs(out, docs):
-    """Copies each finished run's summary, thinned CSV and (seed 1) crack picture at 15 % into DOCS."""
-    img = os.path.join(docs, "img", "softening")
-    for gf in GROUPS:
-        for s in SEEDS:
-            src = os.path.join(out, name(gf, s))
-            if not os.path.isfile(os.path.join(src, "summary.json")):
-                continue
-            dst = os.path.join(img, "runs", name(gf, s))
-            os.makedirs(dst, exist_ok=True)
-            shutil.copyfile(os.path.join(src, "summary.json"), os.path.join(dst, "summary.json"))
-            thin(os.path.join(src, "stress_strain.csv"), os.path.join(dst, "stress_strain.csv"))
-            if s == 1:
-                shutil.copyfile(os.path.join(src, "microcracks_15.svg"),
-                                os.path.join(img, f"cracks_15_{name(gf, s)}.svg"))
-
-
-def load(docs):
-    """name -> {"summary", "table"} for every committed run."""
-    data = {}
-    for gf in GROUPS:
-        for s in SEEDS:
-            d = os.path.join(docs, "img", "softening", "runs", name(gf, s))
-            if os.path.isfile(os.path.join(d, "summary.json")):
-                with open(os.path.join(d, "summary.json")) as f:
-                    data[name(gf, s)] = {"summary": json.load(f),
-                                         "table": plot.read_table(os.path.join(d, "stress_strain.csv"))}
-    return data
 
 
 def growing_share(run):
@@ -250,14 +202,14 @@ def page(data):
     add("| bond | runs | peak (MPa) | at strain (%) | largest fall | residual 12-15 % | cracks 4 / 9 / 15 % | growing "
         "| broken: tension / shear / rolling | E_b (J) | energy residual | CPU / brittle |")
     add("|---|---|---|---|---|---|---|---|---|---|---|---|")
-    pm = lambda xs, f: "{} ± {}".format(*(format(v, f) for v in stats(xs)))
+    pm = plus_minus
     summary = {}
     for gf in GROUPS:
         names = [name(gf, s) for s in SEEDS if name(gf, s) in ran]
         if not names:
             add(f"| {label(gf)} | 0 | | | | | | | | | | |")
             continue
-        g = {k: [ran[n][k] for n in names] for k in ran[names[0]]}
+        g = columns(ran, names)
         cpu = [ran[name(gf, s)]["cpu"] / ran[name(None, s)]["cpu"] for s in SEEDS
                if name(gf, s) in ran and name(None, s) in ran]
         summary[gf] = ({k: statistics.fmean(v) for k, v in g.items()}, names, cpu)
@@ -339,54 +291,8 @@ def page(data):
     return "\n".join(lines)
 
 
-def write(docs):
-    """The page and figures from the committed runs, as {path: text}."""
-    data = load(docs)
-    if not data:
-        sys.exit(f"softening.py: no run under {os.path.join(docs, 'img', 'softening', 'runs')}")
-    tmp = os.path.join(docs, "img", "softening")
-    written = {os.path.join(docs, PAGE): page(data) + "\n"}
-    with tempfile.TemporaryDirectory() as t:
-        figures(data, t)
-        for f in sorted(os.listdir(t)):
-            with open(os.path.join(t, f)) as h:
-                written[os.path.join(tmp, f)] = h.read()
-    return written
-
-
-def main():
-    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    ap.add_argument("paths", nargs="+", help="BIAXIAL OUT DOCS, or DOCS with --check")
-    ap.add_argument("--jobs", type=int, default=2)
-    ap.add_argument("--check", action="store_true")
-    o = ap.parse_args()
-    if o.check:
-        if len(o.paths) != 1:
-            sys.exit("softening.py: --check takes DOCS alone")
-        for path, text in write(o.paths[0]).items():
-            if path.endswith(".svg"):
-                try:
-                    xml.dom.minidom.parseString(text)
-                except xml.parsers.expat.ExpatError as e:
-                    sys.exit(f"softening.py: {path} is not well-formed SVG: {e}")
-            now = open(path).read() if os.path.isfile(path) else ""
-            if now != text:
-                diff = list(difflib.unified_diff(now.splitlines(), text.splitlines(), path, "written", lineterm="",
-                                                 n=1))
-                sys.exit(f"softening.py: {path} is not what the committed runs give:\n" + "\n".join(diff[:30]))
-        return
-    if len(o.paths) != 3:
-        sys.exit("softening.py: usage: softening.py BIAXIAL OUT DOCS [--jobs N]")
-    biaxial, out, docs = o.paths
-    os.makedirs(out, exist_ok=True)
-    failed = run_all(biaxial, out, softening_runs(), o.jobs)
-    copy_runs(out, docs)
-    for path, text in write(docs).items():
-        with open(path, "w") as f:
-            f.write(text)
-    if failed:
-        sys.exit(f"softening.py: these runs failed (the page names them missing): {', '.join(failed)}")
-
+STUDY = Study("softening.py", PAGE, "softening", softening_runs(), COLUMNS, {name(gf, 1) for gf in GROUPS}, page,
+              figures)
 
 if __name__ == "__main__":
-    main()
+    main(STUDY, __doc__.split("\n")[0])

@@ -3,9 +3,4 @@
 # paper's brittle bond, seeds 1-3 (15 runs of about a minute each on an idle core, two at a time under nice), and
 # docs/softening_study.md with its figures; runs already in out/softening/ with the same arguments are reused.
 # Arguments go to softening.py (e.g. --jobs 1).
-set -euo pipefail
-root=$(cd "$(dirname "$0")/../.." && pwd)
-"$root/examples/build.sh" reproduction biaxial
-nice -n 10 python3 "$root/examples/reproduction/softening.py" "$root/build/examples/examples/biaxial/biaxial" \
-  "$root/out/softening" "$root/docs" "$@"
-echo "written: $root/docs/softening_study.md and $root/docs/img/softening/"
+exec "$(dirname "$0")/study.sh" softening "$@"

@@ -1,11 +1,6 @@
 """The runs of the softening study (docs/softening_study.md): the default sample with the paper's brittle bond
 and with softening bonds over a range of fracture energies, each on seeds 1-3, and running them (a run already in
-OUT with the same arguments is reused, runs.run_one)."""
-import concurrent.futures as futures
-import sys
-
-from runs import run_one
-
+OUT with the same arguments is reused: study_pages.run_all)."""
 FRACTURE_ENERGIES = ("0.3", "1", "3", "10")  # G_f^n = G_f^s, J (1 m thickness)
 SEEDS = (1, 2, 3)
 
@@ -23,19 +18,3 @@ def softening_runs():
         for gf in FRACTURE_ENERGIES:
             runs[name(gf, s)] = ["--seed", str(s), "--bond", "softening", "--gf_n", gf, "--gf_s", gf]
     return runs
-
-
-def run_all(biaxial, out, runs, jobs):
-    """Runs (or reuses) every run, `jobs` at a time, in the order given; a run that fails is reported and the
-    others go on. Returns the names of the runs that failed."""
-    failed = []
-    with futures.ThreadPoolExecutor(max_workers=jobs) as pool:
-        jobs_ = {pool.submit(run_one, biaxial, out, k, v): k for k, v in runs.items()}
-        for j in futures.as_completed(jobs_):
-            try:
-                k, took = j.result()
-                print(f"softening.py: {k} {'ran in %.0f s' % took if took else 'already there'}", file=sys.stderr)
-            except RuntimeError as e:
-                failed.append(jobs_[j])
-                print(f"softening.py: {e}", file=sys.stderr)
-    return failed
