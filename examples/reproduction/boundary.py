@@ -13,7 +13,7 @@ import statistics
 
 from boundary_runs import BOUNDARIES, SEEDS, boundary_runs, name
 from figures import group_plot
-from measures import columns, plus_minus
+from measures import plus_minus, seed_groups
 from study_pages import Study, main
 
 COLUMNS = ("axial_strain", "deviatoric_stress_mpa", "volumetric_strain", "microcracks", "sigma_3_mpa")
@@ -44,6 +44,24 @@ def measures(run):
 def summary_segments(summary):
     """The segments a side of the segmented runs (the same for every run: the option's default unless given)."""
     return summary["parameters"]["side_segments"]
+
+
+def group_row(what, names, g):
+    """The results table's row of one boundary: mean ± sd of its seeds' measures g (columns of them)."""
+    pm, mean = plus_minus, statistics.fmean
+    return (f"| {what} | {len(names)} | {pm(g['peak'], '.2f')} | {pm(g['peak_strain'], '.2f')} | "
+            f"{pm(g['drop'], '.3f')} | {pm(g['residual'], '.3f')} | "
+            f"{mean(g['c04']):.0f} / {mean(g['c09']):.0f} / {mean(g['c15']):.0f} | {pm(g['band'], '.2f')} | "
+            f"{pm(g['box'], '.3f')} | {pm(g['material'], '.3f')} | {mean(g['touching']):.0f} | "
+            f"{max(g['sigma_3']):.3f} (max) |")
+
+
+def run_row(k, m):
+    """The table's row of the run k, from its measures m."""
+    return (f"| {k} | {m['peak']:.2f} | {m['peak_strain']:.2f} | {m['drop']:.3f} ({m['drop_from']:.1f}) | "
+            f"{m['residual']:.3f} | {m['c04']} / {m['c09']} / {m['c15']} | {m['band']:.2f} ({m['angle']:.0f}°) | "
+            f"{m['box']:.3f} / {m['material']:.3f} | {m['touching']} | {m['sigma_3']:.3f} | {m['e_residual']:.1e} | "
+            f"{m['cpu']:.1f} |")
 
 
 def label(boundary):
@@ -110,20 +128,10 @@ def page(data):
     add("| side walls | runs | peak (MPa) | at (%) | largest fall | residual 12-15 % | cracks 4 / 9 / 15 % | band "
         "| box vol. strain | material vol. strain | touching | sigma_3 departure |")
     add("|---|---|---|---|---|---|---|---|---|---|---|---|")
-    pm = plus_minus
-    summary = {}
-    for b in BOUNDARIES:
-        names = [name(b, s) for s in SEEDS if name(b, s) in ran]
-        if not names:
-            add(f"| {label(b)} | 0 | | | | | | | | | | |")
-            continue
-        g = columns(ran, names)
-        summary[b] = {k: statistics.fmean(v) for k, v in g.items()}
-        add(f"| {label(b)} | {len(names)} | {pm(g['peak'], '.2f')} | {pm(g['peak_strain'], '.2f')} | "
-            f"{pm(g['drop'], '.3f')} | {pm(g['residual'], '.3f')} | "
-            f"{statistics.fmean(g['c04']):.0f} / {statistics.fmean(g['c09']):.0f} / {statistics.fmean(g['c15']):.0f}"
-            f" | {pm(g['band'], '.2f')} | {pm(g['box'], '.3f')} | {pm(g['material'], '.3f')} | "
-            f"{statistics.fmean(g['touching']):.0f} | {max(g['sigma_3']):.3f} (max) |")
+    groups = list(seed_groups(ran, BOUNDARIES, name, SEEDS))
+    summary = {b: {k: statistics.fmean(v) for k, v in g.items()} for b, _, g in groups if g}
+    for b, names, g in groups:
+        add(group_row(label(b), names, g) if g else f"| {label(b)} | 0 | | | | | | | | | | |")
     add("")
     add("Every run, one row each:")
     add("")
@@ -131,14 +139,7 @@ def page(data):
         "box / material vol. strain | touching | sigma_3 departure | energy residual | CPU ns / particle step |")
     add("|---|---|---|---|---|---|---|---|---|---|---|---|")
     for k in sorted(boundary_runs()):
-        if k not in ran:
-            add(f"| {k} | missing | | | | | | | | | | |")
-            continue
-        m = ran[k]
-        add(f"| {k} | {m['peak']:.2f} | {m['peak_strain']:.2f} | {m['drop']:.3f} ({m['drop_from']:.1f}) | "
-            f"{m['residual']:.3f} | {m['c04']} / {m['c09']} / {m['c15']} | {m['band']:.2f} ({m['angle']:.0f}°) | "
-            f"{m['box']:.3f} / {m['material']:.3f} | {m['touching']} | {m['sigma_3']:.3f} | {m['e_residual']:.1e} | "
-            f"{m['cpu']:.1f} |")
+        add(run_row(k, ran[k]) if k in ran else f"| {k} | missing | | | | | | | | | | |")
     add("")
     angles = {b: [f"{ran[name(b, s)]['angle']:.0f}°" for s in SEEDS if name(b, s) in ran] for b in BOUNDARIES}
     verdict(add, summary, first, angles)

@@ -102,6 +102,14 @@ def columns(measured, names):
     return {k: [measured[n][k] for n in names] for k in measured[names[0]]}
 
 
+def seed_groups(measured, groups, name, seeds):
+    """For each group: the group, the names of its runs that ran (name(group, seed)) and their measures as
+    columns() gives them, or None where none ran."""
+    for group in groups:
+        names = [name(group, s) for s in seeds if name(group, s) in measured]
+        yield group, names, (columns(measured, names) if names else None)
+
+
 def over_seeds(runs, f):
     """Mean and standard deviation of a measure over the runs of a group."""
     return stats([f(r) for r in runs])

@@ -17,7 +17,7 @@ import statistics
 import sys
 
 from figures import group_plot
-from measures import at_strain, columns, plus_minus
+from measures import at_strain, plus_minus, seed_groups
 from softening_runs import FRACTURE_ENERGIES, SEEDS, name, softening_runs
 from study_pages import Study, main
 
@@ -204,12 +204,10 @@ def page(data):
     add("|---|---|---|---|---|---|---|---|---|---|---|---|")
     pm = plus_minus
     summary = {}
-    for gf in GROUPS:
-        names = [name(gf, s) for s in SEEDS if name(gf, s) in ran]
-        if not names:
+    for gf, names, g in seed_groups(ran, GROUPS, name, SEEDS):
+        if g is None:
             add(f"| {label(gf)} | 0 | | | | | | | | | | |")
             continue
-        g = columns(ran, names)
         cpu = [ran[name(gf, s)]["cpu"] / ran[name(None, s)]["cpu"] for s in SEEDS
                if name(gf, s) in ran and name(None, s) in ran]
         summary[gf] = ({k: statistics.fmean(v) for k, v in g.items()}, names, cpu)
