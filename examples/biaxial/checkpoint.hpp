@@ -60,7 +60,7 @@ void fields(A& a, RunHeader& h) {
 }
 template <class A>
 void fields(A& a, Snapshot& s) {
-  a(s.strain)(s.left)(s.right)(s.bottom)(s.top)(s.disks)(s.forces)(s.cracks);
+  a(s.strain)(s.left)(s.right)(s.bottom)(s.top)(s.disks)(s.forces)(s.cracks)(s.segments);
 }
 template <class A>
 void fields(A& a, Shearing& s) {

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "microcontact/failure.hpp"
@@ -31,9 +32,13 @@ struct Snapshot {
     double x, y;
     microcontact::Failure mode;
   };
+  struct Segment {
+    double x, y0, y1;  ///< a side wall's segment: its place and its ends
+  };
   std::vector<Disk> disks;
   std::vector<Force> forces;
   std::vector<Crack> cracks;
+  std::vector<Segment> segments;  ///< segmented side walls (--side-walls segmented); empty: rigid ones
 };
 
 namespace detail {
@@ -44,14 +49,26 @@ struct Frame {
   double py(double y) const { return margin_top + height_px - (y - y0) * scale; }
 };
 
+/// The box's extent across: between the side walls, or between the outermost segments.
+inline std::pair<double, double> across(const Snapshot& s) {
+  double lo = s.left, hi = s.right;
+  for (const auto& g : s.segments) lo = std::min(lo, g.x), hi = std::max(hi, g.x);
+  return {lo, hi};
+}
+
 inline Frame frame_for(const Snapshot& s, double width_px) {
-  const double w = s.right - s.left;
-  const double scale = width_px / w;
-  return {s.left, s.bottom, scale, 20, 50, (s.top - s.bottom) * scale};
+  const auto [lo, hi] = across(s);
+  const double scale = width_px / (hi - lo);
+  return {lo, s.bottom, scale, 20, 50, (s.top - s.bottom) * scale};
 }
 
 inline void draw_walls(plot::Svg& svg, const Snapshot& s, const Frame& f) {
-  svg.rect(f.px(s.left), f.py(s.top), (s.right - s.left) * f.scale, (s.top - s.bottom) * f.scale, "none", "#333", 3);
+  if (s.segments.empty())
+    return svg.rect(f.px(s.left), f.py(s.top), (s.right - s.left) * f.scale, (s.top - s.bottom) * f.scale, "none",
+                    "#333", 3);
+  const auto [lo, hi] = across(s);
+  for (const double y : {s.bottom, s.top}) svg.line(f.px(lo), f.py(y), f.px(hi), f.py(y), "#333", 3);
+  for (const auto& g : s.segments) svg.line(f.px(g.x), f.py(g.y0), f.px(g.x), f.py(g.y1), "#333", 3);
 }
 
 inline std::string percent(double strain) {

@@ -101,6 +101,11 @@ Snapshot snapshot(const World& world, double strain) {
   const auto& w = world.walls();
   s.left = side_place(world, left), s.right = side_place(world, right);  // the segments' mean places
   s.bottom = double(w[bottom].point.y()), s.top = double(w[top].point.y());
+  for (WallIndex side_wall : {left, right})
+    for (std::size_t k : side(world, side_wall))
+      if (w[k].segment)
+        s.segments.push_back({double(w[k].point.x()), s.bottom + double(w[k].share[0]) * (s.top - s.bottom),
+                              s.bottom + double(w[k].share[1]) * (s.top - s.bottom)});
   const auto& p = world.particles();
   s.disks.reserve(p.size());
   for (std::size_t i = 0; i < p.size(); ++i) s.disks.push_back({double(p.x[i]), double(p.y[i]), double(p.radius[i])});
