@@ -70,6 +70,11 @@ if(TARGET biaxial)
                      ${CMAKE_CURRENT_BINARY_DIR}/interruptions_${mode})
     set_tests_properties(biaxial.interruptions.${mode} PROPERTIES TIMEOUT 300)
   endforeach()
+  # The same between segmented side walls: the segments, their servos and their pictures continue bit for bit.
+  add_test(NAME biaxial.interruptions.resume_segmented
+           COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/interruptions.py resume $<TARGET_FILE:biaxial>
+                   ${CMAKE_CURRENT_BINARY_DIR}/interruptions_resume_segmented --side-walls segmented)
+  set_tests_properties(biaxial.interruptions.resume_segmented PROPERTIES TIMEOUT 300)
   # Bad command lines of several arguments, and options whose derived rate, step count or overlap
   # cannot give a result: exit 2, the options named, nothing left (ID|ARGS separated by commas|MESSAGE).
   foreach(case

@@ -1,8 +1,9 @@
 #!/usr/bin/env python3
 """Interruptions of `biaxial` (docs/biaxial.md, result set and checkpoints). Usage:
 
-  interruptions.py resume EXE WORK    SIGTERM, SIGINT and SIGKILL in the shearing, each run resumed:
-                                      the same files as a run never stopped, bit for bit
+  interruptions.py resume EXE WORK [OPTION...]  SIGTERM, SIGINT and SIGKILL in the shearing, each run
+                                      resumed: the same files as a run never stopped, bit for bit (OPTIONs
+                                      added to every run, e.g. --side-walls segmented)
   interruptions.py result-set EXE WORK  a second run into a busy folder is refused; a killed run leaves
                                       the earlier set in place; a new run replaces it whole; bad
                                       --out and --resume folders are refused; SIGINT before the shearing
@@ -207,9 +208,11 @@ def result_set(exe, work):
 
 
 if __name__ == "__main__":
-    if len(sys.argv) != 4 or sys.argv[1] not in ("resume", "result-set"):
+    if len(sys.argv) < 4 or sys.argv[1] not in ("resume", "result-set") or (sys.argv[1] != "resume" and
+                                                                             len(sys.argv) > 4):
         sys.exit(__doc__)
-    mode, exe, work = sys.argv[1:]
+    mode, exe, work = sys.argv[1:4]
+    QUICK += sys.argv[4:]
     shutil.rmtree(work, ignore_errors=True)
     os.makedirs(work)
     (resume if mode == "resume" else result_set)(exe, work)
