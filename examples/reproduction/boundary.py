@@ -36,7 +36,8 @@ def measures(run):
             "residual": b["residual_share_12_15"], "c04": c["04"], "c09": c["09"], "c15": c["15"],
             "band": b["crack_band_share"], "band_uniform": b["crack_band_share_if_uniform"],
             "angle": b["crack_band_angle_deg"], "box": b["volumetric_strain_box"],
-            "material": b["volumetric_strain_material"], "gap": b["volumetric_strain_box"] - b["volumetric_strain_material"],
+            "material": b["volumetric_strain_material"],
+            "gap": b["volumetric_strain_box"] - b["volumetric_strain_material"],
             "touching": b["side_wall_contacts"], "sigma_3": sigma_3_departure(run),
             "e_residual": s["energy_residual_relative"], "cpu": s["ns_per_particle_step_cpu"]}
 
@@ -148,7 +149,8 @@ def page(data):
     add("")
     for file, what in (("stress_strain", "deviatoric stress against axial strain"),
                        ("volumetric_strain", "the box's volumetric strain against axial strain"),
-                       ("sigma_3", "sigma_3 against axial strain"), ("microcracks", "microcracks against axial strain")):
+                       ("sigma_3", "sigma_3 against axial strain"),
+                       ("microcracks", "microcracks against axial strain")):
         add(f"![{what}](img/boundary/{file}.svg)")
         add("")
     add("Crack pattern at 15 % axial strain (the biaxial's own picture, `microcracks_15.svg`; the box drawn at the "
