@@ -26,7 +26,7 @@
 namespace biaxial {
 
 inline constexpr std::array<char, 8> checkpoint_magic{'B', 'I', 'A', 'X', 'I', 'A', 'L', 'C'};
-inline constexpr std::uint32_t checkpoint_version = 3;
+inline constexpr std::uint32_t checkpoint_version = 4;
 
 /// Who the checkpoint belongs to: read first, to rebuild the options before the World is made.
 struct RunHeader {
@@ -60,7 +60,7 @@ void fields(A& a, RunHeader& h) {
 }
 template <class A>
 void fields(A& a, Snapshot& s) {
-  a(s.strain)(s.left)(s.right)(s.bottom)(s.top)(s.disks)(s.forces)(s.cracks);
+  a(s.strain)(s.left)(s.right)(s.bottom)(s.top)(s.disks)(s.forces)(s.cracks)(s.segments);
 }
 template <class A>
 void fields(A& a, Shearing& s) {
