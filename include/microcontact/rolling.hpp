@@ -115,7 +115,7 @@ class DamagedRolling : public PlasticRolling<T> {
     T theta = T(0);      ///< relative rotation since the bond was installed, rad
     T theta_max = T(0);  ///< largest |theta| reached (damage), rad
   };
-  using Plastic::Plastic;
+  explicit DamagedRolling(const Parameters<T>& p) : Plastic(p), two_over_width_(T(2) / p[parameters::width]) {}
 
   /// Bonded: the envelope with secant unloading; `damage` is the discrete 1/2 (M dtheta - theta dM):
   /// zero on the elastic and secant branches, positive on softening, negative when a rise of F_n, K_n
@@ -149,6 +149,9 @@ class DamagedRolling : public PlasticRolling<T> {
     s.theta = -s.theta;
   }
 
+ protected:
+  T two_over_width_;  ///< 2 / B, 1/m: the peak rotations of Eqs. 9 and 11 are 2 (...) / (K_n B)
+
  private:
   const Law& law() const noexcept { return static_cast<const Law&>(*this); }
   /// theta; on a bond installed where the contact already carries a moment M (the consolidation
@@ -178,11 +181,10 @@ class NonlinearRolling : public detail::DamagedRolling<T, NonlinearRolling<T>> {
   static constexpr ParameterList reads{parameters::width, parameters::rnb, parameters::residual};
   using State = typename Damaged::State;
 
-  explicit NonlinearRolling(const Parameters<T>& p)
-      : Damaged(p), two_over_width_(T(2) / p[parameters::width]), sqrt_residual_(std::sqrt(p[parameters::residual])) {}
+  explicit NonlinearRolling(const Parameters<T>& p) : Damaged(p), sqrt_residual_(std::sqrt(p[parameters::residual])) {}
 
   /// theta_0 of Eq. 9, rad.
-  T theta0(const Coupling<T>& c) const noexcept { return two_over_width_ * (c.rnb + c.fn) * c.kn_inverse; }
+  T theta0(const Coupling<T>& c) const noexcept { return this->two_over_width_ * (c.rnb + c.fn) * c.kn_inverse; }
   T peak_rotation(const Coupling<T>& c) const noexcept { return theta0(c); }
 
   /// Eq. 9 envelope at |theta| = a.
@@ -198,7 +200,6 @@ class NonlinearRolling : public detail::DamagedRolling<T, NonlinearRolling<T>> {
   }
 
  private:
-  T two_over_width_;
   T sqrt_residual_;
 };
 

@@ -159,14 +159,13 @@ class SofteningRolling : public detail::DamagedRolling<T, SofteningRolling<T>> {
   static constexpr ParameterList reads{parameters::width, parameters::rnb, parameters::gf_r};
   using State = typename Damaged::State;
 
-  explicit SofteningRolling(const Parameters<T>& p)
-      : Damaged(p), two_over_width_(T(2) / p[parameters::width]), two_gf_(T(2) * p[parameters::gf_r]) {
+  explicit SofteningRolling(const Parameters<T>& p) : Damaged(p), two_gf_(T(2) * p[parameters::gf_r]) {
     require_derived("gf_r", p[parameters::gf_r], two_gf_, "2 G_f^r");
   }
 
   /// theta_p = theta_0' of Eq. 11, rad.
   T peak_rotation(const Coupling<T>& c) const noexcept {
-    return two_over_width_ * (sqrt3 * c.rnb + c.fn) * c.kn_inverse;
+    return this->two_over_width_ * (sqrt3 * c.rnb + c.fn) * c.kn_inverse;
   }
   /// The envelope at |theta| = a: K_r a to theta_p, then linear from M_p to M_r at theta_f, M_r beyond.
   T envelope(T a, const Coupling<T>& c) const noexcept {
@@ -189,7 +188,6 @@ class SofteningRolling : public detail::DamagedRolling<T, SofteningRolling<T>> {
  private:
   T peak(const Coupling<T>& c) const noexcept { return this->sixth_width_ * (sqrt3 * c.rnb + c.fn); }  // M_p, N m
   static constexpr T sqrt3 = T(1.7320508075688772935);
-  T two_over_width_;
   T two_gf_;
 };
 

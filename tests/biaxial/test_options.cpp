@@ -123,19 +123,21 @@ TEST_CASE("biaxial options: --damping is checked as the integrator declares alph
   CHECK_THAT(line, Catch::Contains("default 0.3"));
   CHECK(Options{}.damping != alpha.default_value);  // a scene's choice, said in its help line
   CHECK_THAT(line, Catch::Contains("docs/search.md"));
-  // The lateral boundary: the paper's rigid side walls unless --side-walls segmented, which reads --side-segments;
-  // the boundary is in the fingerprint, so that a checkpoint of one cannot be continued as the other.
-  TEST_CASE("biaxial options: --side-walls and --side-segments", "[biaxial][options][side_walls]") {
-    const Options defaults = parse({});
-    CHECK(defaults.side_walls == SideWalls::rigid);
-    CHECK(defaults.side_segments == 8);
-    const Options segmented = parse({"--side-walls", "segmented", "--side-segments", "12"});
-    CHECK(segmented.side_walls == SideWalls::segmented);
-    CHECK(segmented.side_segments == 12);
-    CHECK(fingerprint(segmented) != fingerprint(parse({"--side-walls", "segmented"})));
-    CHECK(fingerprint(parse({"--side-walls", "segmented"})) != fingerprint(defaults));
-    CHECK_THROWS_WITH(parse({"--side-segments", "12"}),
-                      "option --side-segments: the segments are read by --side-walls segmented only");
-    CHECK_THROWS_WITH(parse({"--side-walls", "segmented", "--side-segments", "0"}),
-                      "option --side-segments: '0' must be an integer in [2, 40]");
-  }
+}
+
+// The lateral boundary: the paper's rigid side walls unless --side-walls segmented, which reads --side-segments;
+// the boundary is in the fingerprint, so that a checkpoint of one cannot be continued as the other.
+TEST_CASE("biaxial options: --side-walls and --side-segments", "[biaxial][options][side_walls]") {
+  const Options defaults = parse({});
+  CHECK(defaults.side_walls == SideWalls::rigid);
+  CHECK(defaults.side_segments == 8);
+  const Options segmented = parse({"--side-walls", "segmented", "--side-segments", "12"});
+  CHECK(segmented.side_walls == SideWalls::segmented);
+  CHECK(segmented.side_segments == 12);
+  CHECK(fingerprint(segmented) != fingerprint(parse({"--side-walls", "segmented"})));
+  CHECK(fingerprint(parse({"--side-walls", "segmented"})) != fingerprint(defaults));
+  CHECK_THROWS_WITH(parse({"--side-segments", "12"}),
+                    "option --side-segments: the segments are read by --side-walls segmented only");
+  CHECK_THROWS_WITH(parse({"--side-walls", "segmented", "--side-segments", "0"}),
+                    "option --side-segments: '0' must be an integer in [2, 40]");
+}
