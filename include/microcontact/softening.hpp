@@ -179,13 +179,13 @@ class SofteningRolling : public detail::DamagedRolling<T, SofteningRolling<T>> {
   bool breaks(const State& s, T, const Coupling<T>& c) const noexcept {
     return s.theta_max > peak_rotation(c) && s.theta_max >= end(c);
   }
+
+ private:
   /// theta_f, rad (0 where the bond holds no moment beyond the roller's, M_p <= M_r).
   T end(const Coupling<T>& c) const noexcept {
     const T bond = peak(c) - this->limit(c);
     return bond > T(0) ? this->limit(c) * this->compliance(c) + two_gf_ / bond : T(0);
   }
-
- private:
   T peak(const Coupling<T>& c) const noexcept { return this->sixth_width_ * (sqrt3 * c.rnb + c.fn); }  // M_p, N m
   static constexpr T sqrt3 = T(1.7320508075688772935);
   T two_gf_;
