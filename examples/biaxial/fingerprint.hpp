@@ -38,9 +38,11 @@ constexpr std::size_t field_count() {
 #pragma GCC diagnostic pop
 
 /// The fields of Options that no option sets: the command line itself. Every other field has its
-/// declaration in declare_options (tests/biaxial/test_options.cpp counts them).
+/// declaration in declare_options (tests/biaxial/test_options.cpp counts them), `parts` one per parameter.
 inline constexpr std::size_t fields_without_option = 1;
-inline constexpr std::size_t option_fields = detail::field_count<Options>() - fields_without_option;
+inline std::size_t option_count() {
+  return detail::field_count<Options>() - fields_without_option - 1 + part_parameters().size();
+}
 
 /// Calls f(key, text) for every option that sets what the run computes (Option::sets_the_run): not
 /// --out, --resume, --checkpoint-every, --export-lammps or --help, which a resumed run may change or

@@ -242,8 +242,8 @@ Json behaviour_json(const World& world, const Shearing& sh, const Preparation& p
   return behaviour;
 }
 
-/// The laws' parameters of the run: K_n and K_s by the stiffness convention (conventions.hpp), mu, Table 3's
-/// R_tb, and B given or beta x the mean radius of the nominal sizes.
+/// The laws' parameters of the run: K_n and K_s by the stiffness convention (conventions.hpp), B given or beta x the
+/// mean radius of the nominal sizes, and the parts' own (options.hpp, part_parameters).
 template <class T>
 mc::Parameters<T> law_parameters(const Options& o, const std::vector<double>& diameters) {
   double mean_d = 0;
@@ -253,9 +253,8 @@ mc::Parameters<T> law_parameters(const Options& o, const std::vector<double>& di
   const Stiffnesses k = contact_stiffnesses(o, mc::parameters::ks.default_value);
   p.set(mc::parameters::ks, T(k.ks));
   p.set(mc::parameters::kn, T(k.kn));
-  p.set(mc::parameters::mu, T(o.mu));
   p.set(mc::parameters::width, T(o.width > 0 ? o.width : o.beta * 0.5 * mean_d));
-  p.set(mc::parameters::gf_n, T(o.gf_n)).set(mc::parameters::gf_s, T(o.gf_s)).set(mc::parameters::gf_r, T(o.gf_r));
+  for (const auto& [d, value] : o.parts.values) p.set(*d, T(value));
   return p;
 }
 

@@ -88,14 +88,45 @@ struct RnbText {
   static std::string names() { return "a number >= 0 (N) or eq12/" + microcontact::eq12_form_names(); }
 };
 
+/// The parameters of the bonds (--bond) and rolling parts (--rolling) that the scene does not set, a user's parts'
+/// included: each is an option `--NAME`, with its declaration's name, unit, meaning, range and default. The scene
+/// sets K_n and K_s (--eta, --stiffness: conventions.hpp), B (--width, or --beta) and R_nb (--rnb).
+inline microcontact::ParameterList part_parameters() {
+  namespace mc = microcontact;
+  mc::ParameterList all;
+  BondParts::apply<detail::EachPart>::call([&](auto normal) {
+    using Normal = decltype(normal);
+    all = all | Normal::template part<double>::reads |
+          BondTangential<Normal::template part>::template part<double>::reads;
+  });
+  all = all | mc::RollingParts::all_reads();
+  mc::ParameterList offered;
+  for (const mc::ParameterDeclaration* d : all)
+    if (d->kind == mc::Kind::constant && d != &mc::parameters::kn && d != &mc::parameters::ks &&
+        d != &mc::parameters::width)
+      offered = offered | mc::ParameterList{*d};
+  return offered;
+}
+
+/// The values of part_parameters(), in its order: each the declaration's default until an option gives it.
+struct PartValues {
+  std::vector<std::pair<const microcontact::ParameterDeclaration*, double>> values;
+  PartValues() {
+    for (const microcontact::ParameterDeclaration* d : part_parameters()) values.emplace_back(d, d->default_value);
+  }
+  /// The value of `d`; throws std::out_of_range for a parameter that is not a part's option.
+  double operator[](const microcontact::ParameterDeclaration& d) const {
+    for (const auto& [declared, value] : values)
+      if (declared == &d) return value;
+    throw std::out_of_range(std::string("no option for the parameter '") + d.name + "'");
+  }
+};
+
 struct Options {
   double eta = 1.0;
-  double mu = microcontact::parameters::mu.default_value;
   std::string bond = "bonded";  ///< the normal and tangential bond: the paper's, or softening (softening.md)
-  double gf_n = microcontact::parameters::gf_n.default_value;
-  double gf_s = microcontact::parameters::gf_s.default_value;
   std::string rolling = "simplified";
-  double gf_r = microcontact::parameters::gf_r.default_value;
+  PartValues parts;  ///< the values of part_parameters(), one option each
   int particles =
       calibrated_particles;  ///< 0: from the grading at Fujian sand's size and the porosity (--particles auto)
   std::uint64_t seed = 1;
@@ -168,6 +199,19 @@ struct Check {
   bool (*ok)(double);
 };
 
+/// The choices of parts that read `d`, as options: "--bond softening", "--rolling nonlinear", joined by " or ";
+/// `restricted` leaves out an option all of whose parts read it (a help line's note: "with ...").
+inline std::string part_parameter_readers(const microcontact::ParameterDeclaration& d, bool restricted) {
+  std::string joined;
+  const auto add = [&](const char* option, const std::string& readers, const std::string& every) {
+    if (!readers.empty() && !(restricted && readers == every))
+      joined += (joined.empty() ? "" : " or ") + std::string(option) + " " + readers;
+  };
+  add("--bond", bond_readers(d), BondParts::names());
+  add("--rolling", microcontact::RollingParts::readers(d), microcontact::RollingParts::names());
+  return joined;
+}
+
 /// Every option, declared once. `v` is called with each declaration and the field it sets:
 ///   v.number(option, field, check), v.integer(option, field, lowest, highest[, word meaning 0]),
 ///   v.choice(option, field), v.part(option, field, PartList), v.switch_(option, field), v.folder(option, field).
@@ -184,14 +228,14 @@ void declare_options(O& o, V&& v) {
   const std::string table3 = mc::detail::shortest(mc::parameters::ks.default_value) + " N/m";
   v.number(Option{"--eta", "X", "1", "K_n / K_s (--eta-holds: which one stays at " + table3 + ")"}, o.eta,
            Check{"> 0", [](double x) { return x > 0; }});
-  v.law(law_option(mc::parameters::mu, ""), mc::parameters::mu, o.mu);
   v.part(Option{"--bond", "PART", "", "the normal and tangential bond (Eqs. 1-2; softening: docs/laws/softening.md)"},
          o.bond, BondParts{});
-  v.law(law_option(mc::parameters::gf_n, "with --bond softening"), mc::parameters::gf_n, o.gf_n);
-  v.law(law_option(mc::parameters::gf_s, "with --bond softening"), mc::parameters::gf_s, o.gf_s);
   v.part(Option{"--rolling", "PART", "", "the rolling part (Eqs. 3-11; softening: docs/laws/softening.md)"}, o.rolling,
          mc::RollingParts{});
-  v.law(law_option(mc::parameters::gf_r, "with --rolling softening"), mc::parameters::gf_r, o.gf_r);
+  for (auto& [d, value] : o.parts.values) {
+    const std::string readers = part_parameter_readers(*d, true);
+    v.law(law_option(*d, readers.empty() ? "" : "with " + readers), *d, value);
+  }
   v.integer(Option{"--particles", "N", "", "disks; auto: from the grading at Fujian sand's size and --porosity"},
             o.particles, 50, 1e6, "auto");
   v.integer(Option{"--seed", "N", "", "of the placement"}, o.seed, 0, 18446744073709551615.0);
@@ -503,14 +547,11 @@ inline Options parse_options(int argc, const char* const* argv) {
       throw usage_error("option " + std::string(rolling_only) + ": the contact width B is not read by --rolling " +
                         o.rolling + " (it is read by --rolling " +
                         microcontact::RollingParts::readers(microcontact::parameters::width) + ")");
-  for (const microcontact::ParameterDeclaration* d : microcontact::offered_parameters())  // the bonds' own
-    if (was_given(("--" + std::string(d->name)).c_str()) && !bond_readers(*d).empty() &&
+  for (const auto& [d, _] : o.parts.values)
+    if (was_given(("--" + std::string(d->name)).c_str()) &&
         !microcontact::reads(bond_law(o.bond, o.rolling)).contains(*d))
-      throw usage_error("option --" + std::string(d->name) + ": " + d->symbol + " is read by --bond " +
-                        bond_readers(*d) + " only");
-  if (was_given("--gf_r") && !microcontact::RollingParts::reads(o.rolling).contains(microcontact::parameters::gf_r))
-    throw usage_error("option --gf_r: G_f^r is not read by --rolling " + o.rolling + " (it is read by --rolling " +
-                      microcontact::RollingParts::readers(microcontact::parameters::gf_r) + ")");
+      throw usage_error("option --" + std::string(d->name) + ": " + d->symbol + " is not read by --bond " + o.bond +
+                        " --rolling " + o.rolling + " (it is read by " + part_parameter_readers(*d, false) + ")");
   if (was_given("--side-segments") && o.side_walls != SideWalls::segmented)
     throw usage_error("option --side-segments: the segments are read by --side-walls segmented only");
   if (o.quick && !was_given("--particles")) o.particles = quick_particles;

@@ -19,7 +19,7 @@ inline constexpr ParameterDeclaration width{
     "width", "B", "m", 4e-4, Range::positive, "contact (bond) width (Eqs. 3-11)"};
 inline constexpr ParameterDeclaration residual{
     "residual",
-    "-",
+    "r",
     "1",
     1e-4,
     Range::open_unit,

@@ -88,7 +88,7 @@ if(TARGET biaxial)
       "outoption|--out,--quick|option --out: '--quick' is not a folder's name (a folder whose name starts with '-' is written ./--quick)"
       "dtdigits|--dt-fraction,0.30000000000000004|option --dt-fraction: 0.30000000000000004 is beyond the largest fraction measured stable, 0.3 (add --force"
       "dtfraction1e9|--quick,--dt-fraction,1e-9|option --dt-fraction: 1e-09 makes the shearing take"
-      "gfbonded|--gf_n,2|option --gf_n: G_f^n is read by --bond softening only"
+      "gfbonded|--gf_n,2|option --gf_n: G_f^n is not read by --bond bonded --rolling simplified (it is read by --bond softening)"
       "segmentsrigid|--side-segments,8|option --side-segments: the segments are read by --side-walls segmented only"
       "segmentsrigidnamed|--side-walls,rigid,--side-segments,8|option --side-segments: the segments are read by")
     string(REGEX MATCH "^([^|]*)\\|([^|]*)\\|(.*)$" matched "${case}")

@@ -31,7 +31,7 @@ Options parse(std::vector<std::string> args) {
 
 TEST_CASE("biaxial options: every field of Options but the command line has one declaration", "[biaxial][options]") {
   const std::vector<Option> all = declarations();
-  CHECK(all.size() == option_fields);
+  CHECK(all.size() == option_count());
   std::set<std::string> names, keys;
   for (const Option& o : all) {
     CAPTURE(o.name);
@@ -93,16 +93,22 @@ TEST_CASE("biaxial options: a law's parameter is checked as the library declares
   CHECK_THROWS_WITH(parse({"--beta", "2", "--rolling", "none"}), Catch::Contains("option --beta: the contact width B"));
   CHECK_NOTHROW(parse({"--rolling", "none"}));
   CHECK_THROWS_WITH(parse({"--gf_r", "2"}),
-                    "option --gf_r: G_f^r is not read by --rolling simplified (it is read by "
+                    "option --gf_r: G_f^r is not read by --bond bonded --rolling simplified (it is read by "
                     "--rolling softening)");
   CHECK_THROWS_WITH(parse({"--rolling", "softening", "--gf_r", "0"}),
                     "option --gf_r: invalid parameter 'gf_r' = 0: must be finite and > 0");
-  CHECK(parse({"--rolling", "softening", "--gf_r", "2"}).gf_r == 2.0);
+  CHECK(parse({"--rolling", "softening", "--gf_r", "2"}).parts[microcontact::parameters::gf_r] == 2.0);
   CHECK_THROWS_WITH(parse({"--rnb", "eq12/bogus"}),
                     "option --rnb: 'eq12/bogus' must be one of a number >= 0 (N) or eq12/printed|cancelled|held");
   CHECK_THROWS_WITH(parse({"--rnb", "v_strength"}), Catch::Contains("option --rnb: 'v_strength' must be one of"));
   CHECK_NOTHROW(parse({"--rnb", "eq12/printed"}));
-  CHECK_THROWS_WITH(parse({"--gf_n", "2"}), "option --gf_n: G_f^n is read by --bond softening only");
+  CHECK_THROWS_WITH(parse({"--gf_n", "2"}),
+                    "option --gf_n: G_f^n is not read by --bond bonded --rolling simplified (it is read by --bond "
+                    "softening)");
+  CHECK_THROWS_WITH(parse({"--rolling", "simplified", "--residual", "0.1"}),
+                    "option --residual: r is not read by --bond bonded --rolling simplified (it is read by "
+                    "--rolling nonlinear)");
+  CHECK(parse({"--rolling", "nonlinear", "--residual", "0.1"}).parts[microcontact::parameters::residual] == 0.1);
   CHECK_NOTHROW(parse({"--bond", "softening", "--gf_n", "2", "--gf_s", "3"}));
   CHECK_THROWS_WITH(parse({"--ledger", "yes"}), "option --ledger: 'yes' must be one of on|off");
   CHECK_THROWS_WITH(parse({"-h", "--help"}), Catch::Contains("given twice"));
