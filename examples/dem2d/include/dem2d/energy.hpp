@@ -33,4 +33,20 @@ struct Energy {
   double paper_bond() const noexcept { return input() - slip - rolling - strain - kinetic; }
 };
 
+/// What the integrator tallies beside the laws' ledger, J, in double (World::energy reads them).
+struct Tallies {
+  double gravity = 0;             ///< work of the body force
+  double local = 0;               ///< work of the local damping
+  double dashpot = 0;             ///< the dashpots' work to the full-step velocity
+  double initial = 0;             ///< stored + kinetic energy when the tallies started
+  double kinetic_correction = 0;  ///< the leapfrog's term of the kinetic energy, of the last step
+  bool started = false;           ///< reset_energy has run
+
+  /// Hands the members to a checkpoint's archive, in a fixed order (World::checkpoint).
+  template <class Self, class Archive>
+  static void members(Self& s, Archive& a) {
+    a(s.gravity)(s.local)(s.dashpot)(s.initial)(s.kinetic_correction)(s.started);
+  }
+};
+
 }  // namespace dem2d
