@@ -24,7 +24,7 @@ option(MICROCONTACT_BUILD_TESTS "Build the tests" ${PROJECT_IS_TOP_LEVEL})
 option(MICROCONTACT_BUILD_BENCH "Build the benchmarks" ${PROJECT_IS_TOP_LEVEL})
 option(MICROCONTACT_BUILD_EXAMPLES "Build the examples" ${PROJECT_IS_TOP_LEVEL})
 option(MICROCONTACT_INSTALL "Generate the install target" ${PROJECT_IS_TOP_LEVEL})
-option(MICROCONTACT_BUILD_LAMMPS "Build the LAMMPS host (examples/lammps, tests/lammps; needs Debian's liblammps-dev)" OFF)
+option(MICROCONTACT_BUILD_LAMMPS "Build the LAMMPS host (examples/hosts/lammps, tests/lammps; needs Debian's liblammps-dev)" OFF)
 option(MICROCONTACT_SANITIZE "Build our own targets with AddressSanitizer and UBSan" OFF)
 option(MICROCONTACT_FUZZ "Build the libFuzzer target tests/contact_path/fuzz (clang)" OFF)
 set(MICROCONTACT_USER_PARTS "" CACHE FILEPATH
@@ -44,15 +44,15 @@ if(MICROCONTACT_SANITIZE)
   target_link_options(microcontact_strict INTERFACE -fsanitize=address,undefined)
 endif()
 
-# The reference integrator dem2d (examples/dem2d) is one target, `dem2d`: the examples, the
+# The reference integrator dem2d (examples/hosts/dem2d) is one target, `dem2d`: the examples, the
 # integrator and stability tests, the benchmarks and the LAMMPS host (its damping's declaration) use it, so it is
 # there when any of them is.
 if(MICROCONTACT_BUILD_EXAMPLES OR MICROCONTACT_BUILD_TESTS OR MICROCONTACT_BUILD_BENCH OR MICROCONTACT_BUILD_LAMMPS)
-  add_subdirectory(examples/dem2d)
+  add_subdirectory(examples/hosts/dem2d)
 endif()
-# The formats more than one example, test or benchmark writes or reads (examples/formats): one target, `formats`.
+# The formats more than one example, test or benchmark writes or reads (examples/tools/formats): one target, `formats`.
 if(MICROCONTACT_BUILD_EXAMPLES OR MICROCONTACT_BUILD_TESTS OR MICROCONTACT_BUILD_BENCH OR MICROCONTACT_BUILD_LAMMPS)
-  add_subdirectory(examples/formats)
+  add_subdirectory(examples/tools/formats)
 endif()
 if(MICROCONTACT_BUILD_EXAMPLES)
   add_subdirectory(examples)
@@ -66,7 +66,7 @@ if(MICROCONTACT_BUILD_BENCH)
 endif()
 # The LAMMPS host (docs/lammps.md), with the packing of its tests and benchmark (bench/lammps/run.sh).
 if(MICROCONTACT_BUILD_LAMMPS)
-  add_subdirectory(examples/lammps)
+  add_subdirectory(examples/hosts/lammps)
   if(MICROCONTACT_BUILD_TESTS)
     add_subdirectory(tests/lammps)
   endif()

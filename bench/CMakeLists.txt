@@ -9,5 +9,5 @@ endif()
 add_executable(microcontact_bench bench_contact.cpp)
 target_link_libraries(microcontact_bench PRIVATE microcontact::microcontact microcontact_strict benchmark::benchmark)
 
-add_subdirectory(dem2d)      # the speed of a step of examples/dem2d (docs/integrator.md)
+add_subdirectory(dem2d)      # the speed of a step of examples/hosts/dem2d (docs/integrator.md)
 add_subdirectory(tradeoffs)  # run time against error and the stability sweeps: bench/tradeoffs/run.sh

@@ -27,8 +27,8 @@ if [[ ! -d $work/base-src ]]; then git -C "$root" worktree add --detach "$work/b
 git -C "$work/base-src" checkout --quiet --detach "$base"
 build "$work/base-src" "$work/base-build"
 build "$root" "$work/this-build"
-declare -A binary=([$base]="$work/base-build/examples/biaxial/biaxial"
-  ["this tree"]="$work/this-build/examples/biaxial/biaxial")
+declare -A binary=([$base]="$work/base-build/examples/apps/biaxial/biaxial"
+  ["this tree"]="$work/this-build/examples/apps/biaxial/biaxial")
 pin=()
 if [[ -n $cpu ]] && command -v taskset >/dev/null && taskset -c "$cpu" true 2>/dev/null; then
   pin=(taskset -c "$cpu")

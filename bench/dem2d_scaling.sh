@@ -23,7 +23,7 @@ json="$build/dem2d_scaling.json"
   --benchmark_repetitions="$repetitions" --benchmark_report_aggregates_only=true --benchmark_min_time=0.5 \
   --benchmark_out="$json" --benchmark_out_format=json >&2
 
-python3 - "$json" "$out" "$root/examples/plot" <<'EOF'
+python3 - "$json" "$out" "$root/examples/tools/plot" <<'EOF'
 import json, math, os, sys
 
 sys.path.insert(0, sys.argv[3])

@@ -11,7 +11,7 @@ usage: performance_page.py [--check]
   <!-- include PATH --> on a line of its own is replaced by docs/img/PATH.md, which a benchmark wrote;
   <!-- targets --> by the rows of each included PATH's PATH.targets.md, in the order of the includes, under one
   header (the template's rows that follow it continue the table). Then the numbers of the default biaxial run are
-  filled in from docs/img/biaxial/summary.json (examples/formats/fill_docs.py).
+  filled in from docs/img/biaxial/summary.json (examples/tools/formats/fill_docs.py).
 --check: exit 1 (naming the first difference) unless docs/performance.md is what this would write."""
 import csv
 import difflib
@@ -28,7 +28,7 @@ SUMMARY = os.path.join(ROOT, "docs", "img", "biaxial", "summary.json")
 INCLUDE = re.compile(r"^<!-- include ([a-z0-9_]+/[a-z0-9_]+) -->$")
 PAGE_START = re.compile(r"^<!-- page ([a-z0-9_]+) -->$")
 PAGE_END = "<!-- /page -->"
-sys.path.insert(0, os.path.join(ROOT, "examples", "formats"))
+sys.path.insert(0, os.path.join(ROOT, "examples", "tools", "formats"))
 import fill_docs  # noqa: E402  (the default run's numbers)
 
 

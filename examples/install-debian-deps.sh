@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # Installs what microcontact needs on Debian 12, when run as root; otherwise says what to install.
 #   examples/install-debian-deps.sh               everything: the tests, benchmarks and examples, and the LAMMPS
-#                                                 host (examples/lammps/install-deps.sh)
+#                                                 host (examples/hosts/lammps/install-deps.sh)
 #   examples/install-debian-deps.sh examples      only what ./examples/run.sh needs
-#   examples/install-debian-deps.sh reproduction  what ./examples/reproduction/run.sh needs (the examples' and python3)
+#   examples/install-debian-deps.sh reproduction  what ./examples/studies/run.sh needs (the examples' and python3)
 set -euo pipefail
 packages=(cmake ninja-build g++ libeigen3-dev)
 case ${1:-} in

@@ -8,10 +8,10 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 build="$root/build/examples"
 mkdir -p "$root/out"
 demo="$root/out/contact_path_demo.csv"
-echo "== one bonded contact along examples/contact_path/paths/demo.csv (first rows of $demo):"
-"$build/examples/contact_path/contact_path" "$root/examples/contact_path/paths/demo.csv" >"$demo"
+echo "== one bonded contact along examples/apps/contact_path/paths/demo.csv (first rows of $demo):"
+"$build/examples/apps/contact_path/contact_path" "$root/examples/apps/contact_path/paths/demo.csv" >"$demo"
 sed -n 1,6p "$demo"
 echo "== the biaxial test of An et al. (2018), section 2.4:"
 out="$root/out/biaxial"  # a result set of its own: the run replaces it whole (docs/biaxial.md)
-"$build/examples/biaxial/biaxial" --out "$out" "$@"
+"$build/examples/apps/biaxial/biaxial" --out "$out" "$@"
 echo "pictures: $out/*.svg (open them in a browser); numbers: $out/summary.json, $out/stress_strain.csv"

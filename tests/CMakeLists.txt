@@ -3,13 +3,13 @@ include(Catch)
 
 # One folder per concern; each builds its own test executable.
 add_subdirectory(laws)          # the contact laws, Eqs. 1-12, energy identities
-add_subdirectory(formats)       # the formats examples/formats shares: LAMMPS data files, numbers as text
+add_subdirectory(formats)       # the formats examples/tools/formats shares: LAMMPS data files, numbers as text
 add_subdirectory(contact_path)  # the command-line tool: interface and bad input
 add_subdirectory(laws/user_part)  # a user's own part and its parameter, offered by contact_path
 add_subdirectory(install)       # find_package and add_subdirectory from a consumer project
-add_subdirectory(dem2d)         # the reference 2D integrator examples/dem2d: closed-form answers
+add_subdirectory(dem2d)         # the reference 2D integrator examples/hosts/dem2d: closed-form answers
 add_subdirectory(biaxial)       # the biaxial example end to end (quick mode)
-add_subdirectory(pair)          # two-disk scenes of examples/pair: numerical stability (long sweeps: label "long")
+add_subdirectory(pair)          # two-disk scenes of examples/hosts/pair: numerical stability (long sweeps: label "long")
 add_subdirectory(contact_path/golden)  # stored responses of every composition along the bundled paths
 add_subdirectory(build_options) # each build option works on its own
 add_subdirectory(bench)         # the benchmark scripts' tables

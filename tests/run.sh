@@ -6,7 +6,7 @@ usage() {
 usage: ./tests/run.sh [--fast | --long] [--help]
 
   (none)   what CI runs: g++ and clang++ Release builds of everything with -Wall -Wextra -Werror (the g++
-           build also with the LAMMPS host, examples/lammps, and its tests, CTest label "lammps", through the
+           build also with the LAMMPS host, examples/hosts/lammps, and its tests, CTest label "lammps", through the
            driver on Debian's LAMMPS; then LAMMPS built from Debian's source package with its PLUGIN package,
            once, and the "lammps" tests again through the plugin in its own lmp),
            a clang++ AddressSanitizer + UndefinedBehaviorSanitizer build of the tests with a 10 s
@@ -51,11 +51,11 @@ run() {  # name, ctest label exclusion, then extra cmake arguments
 }
 
 # The lammps tests once more, through the plugin in the stock lmp of a LAMMPS built from Debian's source package
-# (examples/lammps/build-lammps.sh; cached in build/lammps-src, so built once: about 7 minutes on 2 idle cores).
+# (examples/hosts/lammps/build-lammps.sh; cached in build/lammps-src, so built once: about 7 minutes on 2 idle cores).
 plugin() {
   local lammps=$root/build/lammps-src dir=$root/build/lammps-plugin
   echo "== $(basename "$dir")" >&2
-  JOBS=$jobs "$root/examples/lammps/build-lammps.sh" "$lammps"
+  JOBS=$jobs "$root/examples/hosts/lammps/build-lammps.sh" "$lammps"
   cmake -S "$root" -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=g++ -DMICROCONTACT_BUILD_LAMMPS=ON \
     -DMICROCONTACT_WERROR=ON -DMICROCONTACT_LAMMPS_ROUTE=plugin -DCMAKE_PREFIX_PATH="$lammps/install" -DLAMMPS_FMT_DIR="$lammps/source/src" \
     -DLAMMPS_PLUGIN_DIR="$lammps/source/src" >/dev/null

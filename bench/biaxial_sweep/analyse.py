@@ -11,8 +11,8 @@ import math
 import os
 import sys
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "examples", "plot"))
-from plot import interpolate, read_table  # noqa: E402 (examples/plot: CSV tables, interpolation)
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "examples", "tools", "plot"))
+from plot import interpolate, read_table  # noqa: E402 (examples/tools/plot: CSV tables, interpolation)
 
 
 def curve(run_dir):

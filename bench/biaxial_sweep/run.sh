@@ -22,7 +22,7 @@ reference=${SWEEP_REFERENCE_FRACTION:-0.02}
 cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release \
   -DMICROCONTACT_BUILD_TESTS=OFF -DMICROCONTACT_BUILD_BENCH=OFF >/dev/null
 cmake --build "$build" --target biaxial -j 2 >/dev/null
-biaxial="$build/examples/biaxial/biaxial"
+biaxial="$build/examples/apps/biaxial/biaxial"
 {
   echo "machine: $(lscpu | sed -n 's/^Model name: *//p'), $(nproc) cores; load average before $(cut -d' ' -f1-3 /proc/loadavg)"
   echo "compiler: $("$(sed -n 's/^CMAKE_CXX_COMPILER:[A-Z]*=//p' "$build/CMakeCache.txt")" --version | head -n 1), -O3 -DNDEBUG"

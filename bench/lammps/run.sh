@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The LAMMPS benchmark (docs/performance.md, "pair_style microcontact in LAMMPS"): the pair styles inside one LAMMPS,
-# the driver lmp_microcontact of examples/lammps, on the packing of examples/lammps (lammps_packing) under 1000 steps
+# the driver lmp_microcontact of examples/hosts/lammps, on the packing of examples/hosts/lammps (lammps_packing) under 1000 steps
 # of prescribed motion, newton off, on 1 and 2 processes:
 #   1. against LAMMPS's own styles on the 21,000-disk packing: pair granular (granular.lmp) against
 #      microcontact.lmp, the same with a compute microcontact defined (microcontact_compute.lmp), and
@@ -25,7 +25,7 @@ if [[ ! -f $build/build.ninja ]]; then
     -DMICROCONTACT_BUILD_LAMMPS=ON >/dev/null
 fi
 nice cmake --build "$build" --target lmp_microcontact lammps_packing -j2 >/dev/null
-lmp=$build/examples/lammps/lmp_microcontact packing=$build/examples/lammps/lammps_packing
+lmp=$build/examples/hosts/lammps/lmp_microcontact packing=$build/examples/hosts/lammps/lammps_packing
 mkdir -p "$out"
 out=$(cd "$out" && pwd)
 export OMP_NUM_THREADS=1 OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1

@@ -1,5 +1,5 @@
 // Two-disk impacts: time step as a fraction of microcontact::critical_time_step against the error in
-// the restitution coefficient and the contact time (closed forms in examples/pair/pair_scenes.hpp),
+// the restitution coefficient and the contact time (closed forms in examples/hosts/pair/pair_scenes.hpp),
 // and the wall time per impact, from the same run. Writes impact.csv and two SVG plots.
 //   impact_tradeoffs [Google Benchmark flags] OUTDIR
 #include <benchmark/benchmark.h>

@@ -1,13 +1,13 @@
 #!/usr/bin/env python3
 """The folder rule of docs/README.md for the benchmarks' scripts: a script under bench/ reaches into examples/ only
-for what examples/ shares, examples/plot (plots, tables) and examples/formats (documents filled from a summary),
-never into an application's folder. Usage: check_folders.py ROOT"""
+for what examples/ shares, its tools (examples/tools: plot, tables, documents filled from a summary), never into a
+host's, an application's or a study's folder. Usage: check_folders.py ROOT"""
 import os
 import re
 import sys
 
-SHARED = {"plot", "formats"}
-REACH = re.compile(r"""["']examples["']\s*,\s*["']([A-Za-z0-9_]+)["']|examples/([A-Za-z0-9_]+)/[A-Za-z0-9_]+\.py""")
+SHARED = "tools"
+REACH = re.compile(r"""["']examples["']\s*,\s*["']([A-Za-z0-9_]+)["']|examples/([A-Za-z0-9_]+)/[A-Za-z0-9_/]+\.py""")
 
 
 def main(root):
@@ -22,10 +22,9 @@ def main(root):
                     if line.lstrip().startswith("#"):
                         continue
                     for m in REACH.finditer(line):
-                        if (m.group(1) or m.group(2)) not in SHARED:
+                        if (m.group(1) or m.group(2)) != SHARED:
                             problems.append(f"{os.path.relpath(path, root)}:{number}: reaches into "
-                                            f"examples/{m.group(1) or m.group(2)} (only examples/plot and "
-                                            f"examples/formats are shared)")
+                                            f"examples/{m.group(1) or m.group(2)} (only examples/tools is shared)")
     for p in problems:
         print(p, file=sys.stderr)
     print("bench folders:", "OK" if not problems else f"{len(problems)} problem(s)")

@@ -1,6 +1,6 @@
 # tests/biaxial: the grading and placement units, and the biaxial example end to end (quick mode).
 add_executable(biaxial_unit_tests test_grading.cpp test_behaviour.cpp test_options.cpp)
-target_include_directories(biaxial_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/examples/biaxial ${PROJECT_SOURCE_DIR}/examples/plot)
+target_include_directories(biaxial_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/examples/apps/biaxial ${PROJECT_SOURCE_DIR}/examples/tools/plot)
 target_link_libraries(biaxial_unit_tests PRIVATE dem2d formats microcontact::microcontact microcontact_strict Catch2::Catch2WithMain)
 catch_discover_tests(biaxial_unit_tests PROPERTIES FAIL_REGULAR_EXPRESSION "No tests ran")
 
@@ -134,33 +134,33 @@ if(TARGET biaxial)
                                           $<TARGET_FILE:biaxial> ${PROJECT_SOURCE_DIR}/docs/biaxial.md)
 endif()
 
-# The numbers of docs/biaxial.md and performance.md are filled from the committed default run (examples/formats/fill_docs.py).
+# The numbers of docs/biaxial.md and performance.md are filled from the committed default run (examples/tools/formats/fill_docs.py).
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
-set(fill_docs ${PROJECT_SOURCE_DIR}/examples/formats/fill_docs.py)
+set(fill_docs ${PROJECT_SOURCE_DIR}/examples/tools/formats/fill_docs.py)
 foreach(page biaxial performance)
   add_test(NAME biaxial.docs.numbers.${page}
            COMMAND Python3::Interpreter ${fill_docs} --check ${PROJECT_SOURCE_DIR}/docs/img/biaxial/summary.json
                    ${PROJECT_SOURCE_DIR}/docs/${page}.md)
 endforeach()
-# The calibration's step (examples/reproduction/calibrate.py) on peaks with a known answer.
+# The calibration's step (examples/studies/calibrate.py) on peaks with a known answer.
 add_test(NAME biaxial.calibrate.step COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/test_calibrate.py)
-# docs/softening_study.md and its figures are what examples/reproduction/softening.py writes from the committed runs
+# docs/softening_study.md and its figures are what examples/studies/softening.py writes from the committed runs
 # (docs/img/softening/runs), and its measures on runs with a known answer.
-add_test(NAME softening.study.page COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/examples/reproduction/softening.py
+add_test(NAME softening.study.page COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/examples/studies/softening.py
                                            --check ${PROJECT_SOURCE_DIR}/docs)
 add_test(NAME softening.study.measures COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/test_softening_study.py)
 
 # The options built with a user's own normal parts (MICROCONTACT_USER_PARTS): --bond offers the bonded one.
 add_executable(biaxial_user_bond_tests user_bond/test_user_bond.cpp)
-target_include_directories(biaxial_user_bond_tests PRIVATE ${PROJECT_SOURCE_DIR}/examples/biaxial)
+target_include_directories(biaxial_user_bond_tests PRIVATE ${PROJECT_SOURCE_DIR}/examples/apps/biaxial)
 target_compile_definitions(biaxial_user_bond_tests PRIVATE
                            MICROCONTACT_USER_PARTS="${CMAKE_CURRENT_SOURCE_DIR}/user_bond/user_parts.hpp")
 target_link_libraries(biaxial_user_bond_tests PRIVATE dem2d formats microcontact::microcontact microcontact_strict
                                                       Catch2::Catch2WithMain)
 catch_discover_tests(biaxial_user_bond_tests PROPERTIES FAIL_REGULAR_EXPRESSION "No tests ran")
 
-# docs/boundary_study.md and its figures are what examples/reproduction/boundary.py writes from the committed runs
+# docs/boundary_study.md and its figures are what examples/studies/boundary.py writes from the committed runs
 # (docs/img/boundary/runs), and its measure of the lateral servo on runs with a known answer.
-add_test(NAME boundary.study.page COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/examples/reproduction/boundary.py
+add_test(NAME boundary.study.page COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/examples/studies/boundary.py
                                           --check ${PROJECT_SOURCE_DIR}/docs)
 add_test(NAME boundary.study.measures COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/test_boundary_study.py)

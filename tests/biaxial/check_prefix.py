@@ -2,7 +2,7 @@
 """check_prefix.py EXE FULL OUT: runs `EXE --quick --strain-end 0.02 --out OUT` and checks that its
 stress_strain.csv rows are the first rows of FULL's (the same run sheared to 15 %, biaxial.quick.run),
 digit for digit: where a run stops changes neither its rate nor its rows, so a shorter run answers the
-same as the first part of a longer one (examples/reproduction relies on it). Exit 1 with the first
+same as the first part of a longer one (examples/studies relies on it). Exit 1 with the first
 difference."""
 import subprocess
 import sys

@@ -1,11 +1,11 @@
 #!/usr/bin/env python3
-"""examples/reproduction/boundary.py's measure of the lateral servo on runs with a known answer: sigma_3 held at the
+"""examples/studies/boundary.py's measure of the lateral servo on runs with a known answer: sigma_3 held at the
 confining 0.2 MPa but for 0.23 MPa after the peak departs 0.15 of it; a departure before the peak (0.5 MPa at 1 %,
 peak at 4 %) is not counted; a run that ends at its peak has no departure. Exit 1 with the reasons."""
 import os
 import sys
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "examples", "reproduction"))
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "examples", "studies"))
 from boundary import sigma_3_departure  # noqa: E402
 
 

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""examples/reproduction/calibrate.py's step (next_count) on peaks with a known answer: a sample whose peak
+"""examples/studies/calibrate.py's step (next_count) on peaks with a known answer: a sample whose peak
 is exactly c sqrt(N) is found in one step from any start; with a seed noise of +-5 % on each point the fit to
 all points lands within 3 % of the answer's N, where a secant through the last two points is thrown off;
 the step never goes below 50 disks; a count is the answer only when the fit's next one is within 1 % of it
@@ -8,7 +8,7 @@ import math
 import os
 import sys
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "examples", "reproduction"))
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "examples", "studies"))
 from calibrate import next_count, settled  # noqa: E402
 
 

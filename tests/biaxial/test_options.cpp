@@ -1,4 +1,4 @@
-// The options of examples/biaxial, each declared once (options.hpp): the parser, --help, the fingerprint and
+// The options of examples/apps/biaxial, each declared once (options.hpp): the parser, --help, the fingerprint and
 // summary.json's "parameters" all come from declare_options, and every field of Options has a declaration.
 #include <catch2/catch.hpp>
 #include <set>

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""examples/reproduction/softening.py's measures on runs with a known answer: a run whose cracks all come in its
+"""examples/studies/softening.py's measures on runs with a known answer: a run whose cracks all come in its
 largest fall has none growing after it; one whose cracks rise linearly from 2 % to 15 % with its largest fall
 starting at 5 % has 1 - 4/13 = 0.692 of them after the fall (5 % + 1 % = 6 %); gradual needs a peak more than
 1 % of strain before the end, a fall below 0.3 of the peak and more than a quarter of the cracks after it (each
@@ -7,7 +7,7 @@ alone is not enough). Exit 1 with the reasons."""
 import os
 import sys
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "examples", "reproduction"))
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "examples", "studies"))
 from softening import gradual, growing_share  # noqa: E402
 
 

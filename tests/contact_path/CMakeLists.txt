@@ -6,7 +6,7 @@ add_executable(contact_path_tests test_contact_path.cpp)
 target_link_libraries(contact_path_tests PRIVATE formats microcontact::microcontact microcontact_strict Catch2::Catch2WithMain)
 target_compile_definitions(contact_path_tests PRIVATE
   CONTACT_PATH_EXE="$<TARGET_FILE:contact_path>"
-  CONTACT_PATH_PATHS="${PROJECT_SOURCE_DIR}/examples/contact_path/paths"
+  CONTACT_PATH_PATHS="${PROJECT_SOURCE_DIR}/examples/apps/contact_path/paths"
   CONTACT_PATH_DOC="${PROJECT_SOURCE_DIR}/docs/contact_path.md")
 add_dependencies(contact_path_tests contact_path)
 catch_discover_tests(contact_path_tests PROPERTIES FAIL_REGULAR_EXPRESSION "No tests ran" LABELS contact_path)

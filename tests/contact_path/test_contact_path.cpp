@@ -512,7 +512,7 @@ TEST_CASE("contact_path: a directory or an unreadable file is named with the cau
 TEST_CASE("contact_path: the sed example of docs/contact_path.md shows the lines it names", "[contact_path][docs]") {
   std::istringstream doc(slurp(CONTACT_PATH_DOC));
   const std::string command =
-      "$ contact_path --rnb eq12/printed examples/contact_path/paths/eq12_strain_sweep.csv | sed -n '";
+      "$ contact_path --rnb eq12/printed examples/apps/contact_path/paths/eq12_strain_sweep.csv | sed -n '";
   std::string line;
   while (std::getline(doc, line) && line.rfind(command, 0) != 0) {
   }

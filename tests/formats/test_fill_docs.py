@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Checks examples/formats/fill_docs.py: it fills markers from a summary, is idempotent, --check finds a
+"""Checks examples/tools/formats/fill_docs.py: it fills markers from a summary, is idempotent, --check finds a
 stale number, and an unknown key, a bad format or an unclosed marker fails naming the line and leaves
 the document as it was. Usage: test_fill_docs.py FILL_DOCS.py WORK_DIR"""
 import json

@@ -1,4 +1,4 @@
-// examples/formats/lammps_data.hpp against LAMMPS's read_data format of atom_style sphere (its doc page of
+// examples/tools/formats/lammps_data.hpp against LAMMPS's read_data format of atom_style sphere (its doc page of
 // read_data: "atom-ID atom-type diameter density x y z" and "atom-ID vx vy vz wx wy wz").
 #include <catch2/catch.hpp>
 #include <cstdlib>

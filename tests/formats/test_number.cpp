@@ -1,4 +1,4 @@
-// examples/formats/number.hpp: all of the text is one number, or it is not one.
+// examples/tools/formats/number.hpp: all of the text is one number, or it is not one.
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <string>

@@ -1,11 +1,11 @@
-# pair_style microcontact in LAMMPS (docs/lammps.md), CTest label "lammps". The packing comes from examples/lammps. The
-# tests run `lmp` as examples/lammps says (MICROCONTACT_LAMMPS_ROUTE): the driver lmp_microcontact, or a LAMMPS's own
+# pair_style microcontact in LAMMPS (docs/lammps.md), CTest label "lammps". The packing comes from examples/hosts/lammps. The
+# tests run `lmp` as examples/hosts/lammps says (MICROCONTACT_LAMMPS_ROUTE): the driver lmp_microcontact, or a LAMMPS's own
 # lmp with the plugin loaded. The target lammps_tests builds what they need.
 get_property(lmp GLOBAL PROPERTY microcontact_lmp)
 get_property(lmp_target GLOBAL PROPERTY microcontact_lmp_target)
 add_custom_target(lammps_tests DEPENDS ${lmp_target})
 
-# The biaxial test in LAMMPS against examples/biaxial (examples/lammps/in.biaxial.lmp).
+# The biaxial test in LAMMPS against examples/apps/biaxial (examples/hosts/lammps/in.biaxial.lmp).
 if(TARGET biaxial)
   add_dependencies(lammps_tests biaxial)
   add_test(NAME lammps_biaxial_agreement
@@ -17,7 +17,7 @@ if(TARGET biaxial)
                    ${CMAKE_CURRENT_BINARY_DIR}/biaxial_restart)
   set_tests_properties(lammps_biaxial_restart PROPERTIES LABELS lammps)
 else()
-  message(STATUS "tests/lammps: no examples/biaxial target, the lammps_biaxial tests left out")
+  message(STATUS "tests/lammps: no examples/apps/biaxial target, the lammps_biaxial tests left out")
 endif()
 
 # Bad arguments and settings, each refused with its message (in.refused.lmp with refused/CASE.lmp): name, case,
@@ -100,7 +100,7 @@ set_tests_properties(lammps_stretch PROPERTIES LABELS lammps)
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_dependencies(lammps_tests lammps_packing)
 
-# The tests on the packing of examples/lammps (lammps_packing): each script's name, and the MPI processes it runs on.
+# The tests on the packing of examples/hosts/lammps (lammps_packing): each script's name, and the MPI processes it runs on.
 foreach(case "granular_agreement;1" "mpi_equivalence;2" "restart_equivalence;2")
   list(GET case 0 name)
   list(GET case 1 processes)

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# biaxial_restart.sh LMP BIAXIAL WORK: in.biaxial.lmp on the --quick sample of examples/biaxial sheared to 0.06 %
+# biaxial_restart.sh LMP BIAXIAL WORK: in.biaxial.lmp on the --quick sample of examples/apps/biaxial sheared to 0.06 %
 # strain, paused at 0.05 % (a second run) with a restart file written there; a run from that file to 0.06 % gives
 # the same forces and torques, stress, strains and energies within 1e-9: the walls' positions, speeds, forces and work and the damping's tally go through the restart file
 # with the contact histories. All on 1 process: on 2, the rounding differences of the sums grow in the dense
@@ -7,7 +7,7 @@
 set -euo pipefail
 lmp=$1 biaxial=$2 work=$3
 here=$(cd "$(dirname "$0")" && pwd)
-input=$here/../../examples/lammps/in.biaxial.lmp
+input=$here/../../examples/hosts/lammps/in.biaxial.lmp
 rm -rf "$work" && mkdir -p "$work" && cd "$work"
 "$biaxial" --quick --seed 1 --strain-end 0.001 --out seed1 --export-lammps sample 2>seed1.log
 common=(-var sample sample -screen none)

@@ -1,19 +1,19 @@
 #!/usr/bin/env python3
 """compare_biaxial.py LAMMPS_CSV REF_CSV [REF_CSV ...]: the stress-strain curve of in.biaxial.lmp against those of
-examples/biaxial (the first on the same sample, the others on other seeds), stress_strain.csv columns; exit status 1
+examples/apps/biaxial (the first on the same sample, the others on other seeds), stress_strain.csv columns; exit status 1
 when a check fails (docs/lammps.md, "What is tested").
 
 - Spread: at each strain of STRAINS, at the peak and, after it, averaged over each strain window of WINDOWS (where
   the curves of a failing sample jump from event to event, a point says little), the LAMMPS deviatoric stress lies
   within mean +- K s of the references (s their sample standard deviation). The residual window REPORTED is printed,
-  not judged: there LAMMPS holds more stress than examples/biaxial on every sample measured (docs/lammps.md).
+  not judged: there LAMMPS holds more stress than examples/apps/biaxial on every sample measured (docs/lammps.md).
 - Same sample: up to the first bond break (in either run) the LAMMPS curve follows the first reference within
   SAME_SAMPLE times its largest stress there, and the two peaks agree within PEAK."""
 import os
 import statistics
 import sys
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "examples", "plot"))
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "examples", "tools", "plot"))
 import plot  # noqa: E402  (the examples' CSV tables and interpolation)
 
 STRAINS = [0.005, 0.01]
@@ -25,7 +25,7 @@ PEAK = 0.03  # measured 1.2 %
 
 
 def load(path):
-    """The table's rows, as dicts of the columns (plot.read_table skips examples/biaxial's "# run_id" line)."""
+    """The table's rows, as dicts of the columns (plot.read_table skips examples/apps/biaxial's "# run_id" line)."""
     try:
         table = plot.read_table(path)
     except ValueError as e:
@@ -68,7 +68,7 @@ def check(name, value, low, high):
     ok = ok and not bad
 
 
-print(f"== spread of {len(refs)} runs of examples/biaxial, mean +- {K} s (MPa)")
+print(f"== spread of {len(refs)} runs of examples/apps/biaxial, mean +- {K} s (MPa)")
 measures = [(f"strain {e}", lambda rows, e=e: at(rows, e)) for e in STRAINS] + [("peak", peak)]
 measures += [(f"mean over strain {a}-{b}", lambda rows, a=a, b=b: window(rows, a, b)) for a, b in WINDOWS]
 for name, measure in measures:
@@ -80,7 +80,7 @@ for name, measure in measures:
 
 for a, b in REPORTED:
     values = [window(r, a, b) for r in refs]
-    print(f"mean over strain {a}-{b}: {window(lammps, a, b):.4f}; examples/biaxial {statistics.mean(values):.4f} "
+    print(f"mean over strain {a}-{b}: {window(lammps, a, b):.4f}; examples/apps/biaxial {statistics.mean(values):.4f} "
           f"+- {statistics.stdev(values):.4f} (reported, not judged)")
 
 same = refs[0]

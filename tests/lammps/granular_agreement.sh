@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # granular_agreement.sh LMP PACKING WORK: pair_style microcontact against LAMMPS's pair granular (hooke,
-# linear_history, rolling sds) on the packing of examples/lammps, static (run 0) and after 1000 steps
+# linear_history, rolling sds) on the packing of examples/hosts/lammps, static (run 0) and after 1000 steps
 # of prescribed motion: with LAMMPS's slip kinematics the forces and torques agree within 1e-9 (relative to the
 # mean); with the default objective kinematics they agree within 1e-9 with the library's own host (ForceLoop).
 set -euo pipefail

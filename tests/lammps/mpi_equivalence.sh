@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # mpi_equivalence.sh LMP PACKING WORK: pair_style microcontact on 2 MPI processes gives the forces and torques of
-# 1 process within 1e-9 (relative to the mean), on the packing of examples/lammps drifting at 5 m/s in x
+# 1 process within 1e-9 (relative to the mean), on the packing of examples/hosts/lammps drifting at 5 m/s in x
 # for 1000 steps (5 mm: the neighbour lists are rebuilt and atoms move between the processes and through the
 # periodic boundary, their contact histories with them), for an unbonded and the paper's bonded law; so do the
 # energies and bond counts of compute microcontact (a contact counted twice would show).

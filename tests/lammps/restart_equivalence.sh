@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# restart_equivalence.sh LMP PACKING WORK: the paper's bonded law on the packing of examples/lammps,
+# restart_equivalence.sh LMP PACKING WORK: the paper's bonded law on the packing of examples/hosts/lammps,
 # drifting at 5 m/s, bonds installed at the start: 500 steps on 2 processes, a restart file, 500 more steps on 1
 # process from it give the forces, torques and compute vector of 1000 uninterrupted steps within 1e-9; likewise 400
 # steps from the restart file written at step 600 of a run on 2 processes (restart 300).

@@ -9,8 +9,8 @@ add_executable(microcontact_stability_tests
   test_extremes.cpp
   test_softening.cpp
 )
-# The scenes under test are the two-disk host of examples/pair.
-target_include_directories(microcontact_stability_tests PRIVATE ${PROJECT_SOURCE_DIR}/examples/pair)
+# The scenes under test are the two-disk host of examples/hosts/pair.
+target_include_directories(microcontact_stability_tests PRIVATE ${PROJECT_SOURCE_DIR}/examples/hosts/pair)
 target_link_libraries(microcontact_stability_tests PRIVATE microcontact::microcontact dem2d microcontact_strict
                                                            Catch2::Catch2)
 catch_discover_tests(microcontact_stability_tests TEST_SPEC "~[long]"

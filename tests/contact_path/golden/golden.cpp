@@ -1,5 +1,5 @@
 // Golden responses: the compositions of the parts that covered() names (double) driven along every bundled
-// path of examples/contact_path/paths, as contact_path reads them, compared with the stored CSV files of
+// path of examples/apps/contact_path/paths, as contact_path reads them, compared with the stored CSV files of
 // this folder. A regression guard, not a proof: it fails when a rewrite (for speed, say) changes an
 // answer, which the law tests may not notice. After a deliberate change of behaviour, regenerate the
 // files (`microcontact_golden write tests/contact_path/golden`), look at the diff, and say why in the

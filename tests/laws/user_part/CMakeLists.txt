@@ -3,11 +3,11 @@
 if(NOT TARGET contact_path)
   return()
 endif()
-add_executable(contact_path_user_part ${PROJECT_SOURCE_DIR}/examples/contact_path/main.cpp)
+add_executable(contact_path_user_part ${PROJECT_SOURCE_DIR}/examples/apps/contact_path/main.cpp)
 target_link_libraries(contact_path_user_part PRIVATE formats microcontact::microcontact microcontact_strict)
 target_compile_definitions(contact_path_user_part PRIVATE
                            MICROCONTACT_USER_PARTS="${CMAKE_CURRENT_SOURCE_DIR}/user_parts.hpp")
 add_test(NAME microcontact_user_part
          COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:contact_path_user_part>
-                 -DPATHS=${PROJECT_SOURCE_DIR}/examples/contact_path/paths -P ${CMAKE_CURRENT_SOURCE_DIR}/check.cmake)
+                 -DPATHS=${PROJECT_SOURCE_DIR}/examples/apps/contact_path/paths -P ${CMAKE_CURRENT_SOURCE_DIR}/check.cmake)
 set_tests_properties(microcontact_user_part PROPERTIES LABELS laws)
