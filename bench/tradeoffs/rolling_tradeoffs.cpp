@@ -87,8 +87,7 @@ int main(int argc, char** argv) {
   const auto& cyclic =
       *std::find_if(histories.begin(), histories.end(), [](const auto& h) { return h.name == "cyclic_fn_constant"; });
   plot::LinePlot figure{"Cyclic rotation, F_n = 5 kN: Eq. 11 against Eq. 9", "theta / theta_0", "M (N m)", {}};
-  const tradeoffs::Trace simplified =
-      tradeoffs::trace(microcontact::BondedContactd(scales.params), cyclic, scales.rnb);
+  const tradeoffs::Trace simplified = tradeoffs::trace(microcontact::BondedContactd(scales.params), cyclic, scales.rnb);
   const tradeoffs::Trace nonlinear =
       tradeoffs::trace(microcontact::BondedNonlinearContactd(scales.params), cyclic, scales.rnb);
   plot::Series s{"Eq. 11 (simplified)", "#d62728", {}}, n{"Eq. 9 (nonlinear)", "#1f77b4", {}, "6,3"};

@@ -397,8 +397,8 @@ TEST_CASE("contact_path: bad options exit 2 with one message naming the option",
     expect_rejected(run("--rnb v_strength " + demo), {"--rnb: contact_path has no variables"});
     expect_rejected(run("--rolling none --rolling simplified " + demo), {"--rolling: given twice"});
     expect_rejected(run("--normal hertz " + demo), {"--normal: 'hertz' is not one of linear|bonded|softening"});
-    expect_rejected(run("--gf_n 1 " + demo),
-                    {"--gf_n: parameter 'gf_n' is not read by the law normal=bonded", "(it is read by normal=softening)"});
+    expect_rejected(run("--gf_n 1 " + demo), {"--gf_n: parameter 'gf_n' is not read by the law normal=bonded",
+                                              "(it is read by normal=softening)"});
     expect_rejected(run("--gf_s 0 --tangential softening " + demo), {"--gf_s: invalid parameter 'gf_s' = 0"});
     expect_rejected(run("--rnb eq12/bogus " + demo),
                     {"--rnb: 'bogus' is not a form of Eq. 12: printed|cancelled|held"});

@@ -10,8 +10,8 @@
 namespace law_test {
 
 /// K_h, a parameter of this part's own: declared here, outside the library, as parts.md says.
-inline constexpr microcontact::ParameterDeclaration kh{"kh", "K_h", "N/m^1.5", 1e12, microcontact::Range::positive,
-                                                       "Hertz stiffness (F_n = K_h u_n^1.5)"};
+inline constexpr microcontact::ParameterDeclaration kh{
+    "kh", "K_h", "N/m^1.5", 1e12, microcontact::Range::positive, "Hertz stiffness (F_n = K_h u_n^1.5)"};
 
 template <class T>
 class HertzNormal {

@@ -3,8 +3,8 @@
 // Built on the reference integrator examples/hosts/dem2d (dem2d::World). What this program adds on
 // top of it, in its own headers: the Fujian-sand grading (grading.hpp), random placement
 // (placement.hpp), the box and its measurements (sample_box.hpp), the stages (preparation.hpp,
-// shearing.hpp), the outputs (report.hpp, pictures.hpp; the SVG writer and line plots of examples/tools/plot), progress, and
-// what keeps a run whole when it is stopped (result_set.hpp, checkpoint.hpp, interruption.hpp).
+// shearing.hpp), the outputs (report.hpp, pictures.hpp; the SVG writer and line plots of examples/tools/plot),
+// progress, and what keeps a run whole when it is stopped (result_set.hpp, checkpoint.hpp, interruption.hpp).
 //
 // What the integrator could add for this program (worked around here):
 // - The laws are fixed when a World is made, so the frictionless radius expansion runs in a second

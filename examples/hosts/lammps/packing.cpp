@@ -31,7 +31,8 @@ void write_lammps_settings(const std::string& path, const Scene& s) {
   std::FILE* f = std::fopen(path.c_str(), "w");
   if (!f) throw std::runtime_error("cannot write " + path);
   const Parameters<double>& p = s.law;
-  std::fprintf(f, "# microcontact RollingFrictionContactd as LAMMPS pair granular (examples/hosts/lammps/packing.cpp)\n");
+  std::fprintf(f,
+               "# microcontact RollingFrictionContactd as LAMMPS pair granular (examples/hosts/lammps/packing.cpp)\n");
   std::fprintf(f, "pair_style granular\n");
   for (int a = 1; a <= s.types(); ++a) {
     for (int b = a; b <= s.types(); ++b) {

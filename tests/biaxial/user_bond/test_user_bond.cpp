@@ -1,5 +1,5 @@
-// --bond offers every bonded normal part of the library's list and the user's (examples/apps/biaxial/bond.hpp), each with
-// its tangential part, and refuses a normal part that holds no bond: built with user_parts.hpp.
+// --bond offers every bonded normal part of the library's list and the user's (examples/apps/biaxial/bond.hpp), each
+// with its tangential part, and refuses a normal part that holds no bond: built with user_parts.hpp.
 #include <catch2/catch.hpp>
 #include <string>
 #include <vector>
