@@ -130,3 +130,27 @@ if(TARGET biaxial)
                    ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/docs_commands ${lammps_src})
   set_tests_properties(lammps_docs_commands PROPERTIES LABELS lammps PROCESSORS 2)
 endif()
+
+# A user's own part and its parameter (tests/laws/user_part: HertzNormal, K_h) reach the pair style with no edit of
+# ours (docs/laws/parts.md): the driver built with MICROCONTACT_USER_PARTS runs its law and refuses K_h elsewhere.
+find_package(LAMMPS REQUIRED)  # as examples/hosts/lammps found it (its imported target is that folder's)
+get_property(driver_sources GLOBAL PROPERTY microcontact_lmp_sources)
+get_property(driver_includes GLOBAL PROPERTY microcontact_lmp_includes)
+add_executable(lmp_microcontact_user_part ${driver_sources})
+target_include_directories(lmp_microcontact_user_part SYSTEM PRIVATE ${driver_includes})
+target_compile_definitions(lmp_microcontact_user_part PRIVATE
+                           MICROCONTACT_USER_PARTS="${PROJECT_SOURCE_DIR}/tests/laws/user_part/user_parts.hpp")
+target_link_libraries(lmp_microcontact_user_part PRIVATE dem2d microcontact::microcontact microcontact_strict
+                                                         LAMMPS::lammps)
+add_dependencies(lammps_tests lmp_microcontact_user_part)
+foreach(case "hertz;pair_style microcontact normal hertz tangential coulomb rolling none kh 2e11;Loop time of"
+        "hertz_linear;pair_style microcontact normal linear kh 2e11;parameter 'kh' is not read by the law normal=linear .*[(]it is read by normal=hertz[)]")
+  list(GET case 0 name)
+  list(GET case 1 command)
+  list(GET case 2 message)
+  file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/user_part_${name}.lmp "${command}\npair_coeff * *\n")
+  add_test(NAME lammps_user_part_${name}
+           COMMAND $<TARGET_FILE:lmp_microcontact_user_part> -in ${CMAKE_CURRENT_SOURCE_DIR}/in.refused.lmp -var case
+                   ${CMAKE_CURRENT_BINARY_DIR}/user_part_${name}.lmp -log none)
+  set_tests_properties(lammps_user_part_${name} PROPERTIES LABELS lammps PASS_REGULAR_EXPRESSION "${message}")
+endforeach()

@@ -28,6 +28,10 @@ set(styles pair_microcontact.cpp fix_microcontact_history.cpp compute_microconta
 add_executable(lmp_microcontact lmp_microcontact.cpp ${styles})
 target_include_directories(lmp_microcontact SYSTEM PRIVATE ${lammps_fmt})
 target_link_libraries(lmp_microcontact PRIVATE dem2d microcontact::microcontact microcontact_strict LAMMPS::lammps)
+# The driver's sources and headers, for a driver built with a user's parts (tests/lammps).
+list(TRANSFORM styles PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/ OUTPUT_VARIABLE driver_sources)
+set_property(GLOBAL PROPERTY microcontact_lmp_sources ${CMAKE_CURRENT_SOURCE_DIR}/lmp_microcontact.cpp ${driver_sources})
+set_property(GLOBAL PROPERTY microcontact_lmp_includes ${lammps_fmt})
 
 # The packing of the LAMMPS tests and benchmark, and the library's own force loop on it (packing.hpp): a program of
 # the library and examples/tools/formats (its data file).

@@ -237,7 +237,7 @@ struct Impact {
 
   T radius = T(5e-4);   ///< m
   T density = T(2650);  ///< kg/m^3
-  T kn = T(6.2e8);      ///< N/m (K_s the same)
+  T kn = T(microcontact::parameters::kn.default_value);  ///< N/m (K_s the same)
   T zeta = T(0);        ///< normal damping ratio
   T speed = T(0.1);     ///< approach speed, m/s
 
