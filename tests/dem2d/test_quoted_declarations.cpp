@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -138,4 +139,43 @@ TEST_CASE("Docs: the quote check finds a wrong default, a wrong range and an unk
   CHECK_THAT(found[3], Catch::Contains(":2: mu's row lacks its default 0.3"));
   CHECK_THAT(found[4], Catch::Contains(":3: gf_n's range is quoted as 'finite and >= 0'"));
   CHECK_THAT(found[5], Catch::Contains(":3: gf_n's row lacks its default 1"));
+}
+
+// The full table of docs/laws/README.md: every offered parameter's row, with the parts that read it and its meaning.
+TEST_CASE("Parameters: the docs' table is the declarations'", "[parameters][docs]") {
+  std::ifstream page(MICROCONTACT_DOCS_DIR "/laws/README.md");
+  REQUIRE(page);
+  std::set<std::string> rows;
+  for (std::string line; std::getline(page, line);)
+    if (line.rfind("| `", 0) == 0) rows.insert(line);
+  const auto readers = [](const mc::ParameterDeclaration& p) {
+    std::string all;
+    const auto add = [&](const char* slot, const std::string& names) {
+      if (names.empty()) return;
+      std::string listed = names;
+      for (std::size_t at; (at = listed.find('|')) != std::string::npos;) listed.replace(at, 1, ", ");
+      all += (all.empty() ? "" : "; ") + std::string(slot) + ": " + listed;
+    };
+    add("normal", mc::NormalParts::readers(p));
+    add("tangential", mc::TangentialParts::readers(p));
+    add("rolling", mc::RollingParts::readers(p));
+    add("damping", mc::DampingParts::readers(p));
+    return all;
+  };
+  for (const mc::ParameterDeclaration* declared : mc::offered_parameters()) {
+    const mc::ParameterDeclaration& d = *declared;
+    CAPTURE(d.name);
+    std::vector<std::string> row;
+    for (const auto& r : rows)
+      if (cells(r).at(0) == std::string("`") + d.name + "`") row = cells(r);
+    REQUIRE(row.size() == 7);
+    CHECK(row[1] == d.symbol);
+    CHECK(row[2] == d.unit);
+    CHECK(std::stod(row[3]) == d.default_value);
+    CHECK(row[4] == mc::range_text(d.range));
+    std::string read_by = readers(d);
+    if (read_by == "normal: linear, bonded, softening") read_by = "normal: every part";
+    CHECK(row[5] == read_by);
+    CHECK(row[6].rfind(d.meaning, 0) == 0);
+  }
 }

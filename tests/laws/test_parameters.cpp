@@ -135,53 +135,6 @@ TEST_CASE("Parameters: Eq. 12's forms are named once, and each names its own law
   }
 }
 
-TEST_CASE("Parameters: the docs' table is the declarations'", "[parameters][docs]") {
-  std::ifstream page(MICROCONTACT_DOCS_DIR "/laws/README.md");
-  REQUIRE(page);
-  std::set<std::string> rows;
-  for (std::string line; std::getline(page, line);)
-    if (line.rfind("| `", 0) == 0) rows.insert(line);
-  const auto readers = [](const ParameterDeclaration& p) {
-    std::string all;
-    const auto add = [&](const char* slot, const std::string& names) {
-      if (names.empty()) return;
-      std::string listed = names;
-      for (std::size_t at; (at = listed.find('|')) != std::string::npos;) listed.replace(at, 1, ", ");
-      all += (all.empty() ? "" : "; ") + std::string(slot) + ": " + listed;
-    };
-    add("normal", NormalParts::readers(p));
-    add("tangential", TangentialParts::readers(p));
-    add("rolling", RollingParts::readers(p));
-    add("damping", DampingParts::readers(p));
-    return all;
-  };
-  const auto cells = [](const std::string& row) {
-    std::vector<std::string> c;
-    for (std::size_t at = 2, end; at < row.size(); at = end + 3) {
-      end = row.find(" | ", at);
-      if (end == std::string::npos) end = row.size() - 2;
-      c.push_back(row.substr(at, end - at));
-    }
-    return c;
-  };
-  for (const ParameterDeclaration* declared : offered_parameters()) {
-    const ParameterDeclaration& d = *declared;
-    CAPTURE(d.name);
-    std::vector<std::string> row;
-    for (const auto& r : rows)
-      if (cells(r).at(0) == std::string("`") + d.name + "`") row = cells(r);
-    REQUIRE(row.size() == 7);
-    CHECK(row[1] == d.symbol);
-    CHECK(row[2] == d.unit);
-    CHECK(std::stod(row[3]) == d.default_value);
-    CHECK(row[4] == range_text(d.range));
-    std::string read_by = readers(d);
-    if (read_by == "normal: linear, bonded, softening") read_by = "normal: every part";
-    CHECK(row[5] == read_by);
-    CHECK(row[6].rfind(d.meaning, 0) == 0);
-  }
-}
-
 TEST_CASE("Parameters: the pair style's page names the parts and the parameters of the lists", "[parameters][docs]") {
   std::ifstream page(MICROCONTACT_DOCS_DIR "/lammps/pair_microcontact.md");
   REQUIRE(page);
