@@ -19,7 +19,8 @@ import sys
 
 from figures import group_plot
 from measures import at_strain, plus_minus, seed_groups
-from softening_runs import BRITTLE, FRACTURE_ENERGIES, GROUPS, ROLLING_ENERGIES, SEEDS, name, softening_runs
+from softening_runs import (BRITTLE, CONFINED_GF, CONFINED_GROUPS, CONFINED_STRAIN_END, CONFINING, FRACTURE_ENERGIES,
+                             GROUPS, ROLLING_ENERGIES, SEEDS, confined, name, softening_runs)
 from study_pages import Study, main
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "tools", "plot"))
@@ -28,12 +29,15 @@ import plot  # noqa: E402 (examples/tools/plot: CSV tables, SVG line plots)
 COLUMNS = ("axial_strain", "deviatoric_stress_mpa", "volumetric_strain", "microcracks", "e_boundary", "e_bond",
            "e_residual")  # the stress_strain.csv columns kept
 GRADUAL_DROP = 0.3  # a gradual failure's largest fall within 1 % of strain is below 0.3 of the peak
+MEASURED_BEFORE_END = 3  # % of strain: a group whose peak comes later has not shown its fall (softening.md: at 5 J)
 GROWING_SHARE = 0.25  # cracks still growing: more than this share of the cracks at 15 % form after the largest fall
 PAGE = "softening_study.md"
 FAMILIES = ((False, FRACTURE_ENERGIES), (True, ROLLING_ENERGIES))  # (the rolling bond softens, its G_f)
 
 
 def label(group):
+    if confined(group):
+        return f"{label(group[0])}, {group[1]} MPa"
     if group is BRITTLE:
         return "brittle (paper)"
     gf, rolls = group
@@ -52,6 +56,7 @@ def measures(run):
     s, b = run["summary"], run["summary"]["behaviour"]
     c, m = s["microcracks_at_strain_percent"], s["microcracks_by_mode"]
     return {"peak": s["peak_deviatoric_stress_mpa"], "peak_strain": 100 * s["axial_strain_at_peak"],
+            "confining": s["parameters"]["confining"],
             "strain_end": 100 * s["parameters"]["strain_end"],
             "drop": b["largest_drop_within_1pct"], "drop_from": 100 * b["largest_drop_from_strain"],
             "residual": b["residual_share_12_15"], "c04": c["04"], "c09": c["09"], "c15": c["15"],
@@ -79,6 +84,18 @@ def figures(data, img):
             group_plot(os.path.join(img, figure(file, rolls)), f"{title}, {family(rolls)} (seeds' mean, range)",
                        ylabel, groups, column)
         against_gf(data, img, rolls)
+    groups = [(label(g), [data[name(g, s)] for s in SEEDS if name(g, s) in data]) for g in confinement_groups()]
+    groups = [(k, g) for k, g in groups if g]
+    if groups:
+        group_plot(os.path.join(img, "stress_strain_confining.svg"), "Deviatoric stress against the confining stress "
+                   "(seeds' mean, range)", "sigma_1 - sigma_3 (MPa)", groups, "deviatoric_stress_mpa")
+
+
+def confinement_groups():
+    """The brittle bond and every bond softening at CONFINED_GF, at the default sample's confining stress (the groups
+    of the families) and at each of CONFINING."""
+    bonds = (BRITTLE, (CONFINED_GF, True))
+    return bonds + tuple(g for c in CONFINING for g in CONFINED_GROUPS if g[1] == c)
 
 
 def resolved(gf, low, high):
@@ -184,11 +201,75 @@ def verdict(add, ran, summary, rolls):
         "again (`--particles`, [biaxial.md](biaxial.md#conventions-the-paper-leaves-open)).")
 
 
+def confinement(add, ran):
+    """The section on the confining stress: the brittle bond and every bond softening at each confining stress, and
+    what decides the fall."""
+    add("## What the fall depends on: the confining stress")
+    add("")
+    add("The same sample prepared and sheared under a higher confining stress (`--confining`, MPa), with the paper's "
+        f"brittle bond and with every bond softening at G_f = {CONFINED_GF} J, seeds {', '.join(map(str, SEEDS))}, "
+        f"sheared to {100 * float(CONFINED_STRAIN_END):g} % (the rows at the default sample's confining stress are "
+        "the groups above, sheared to 15 %; the sample's grain scale is the one calibrated at the default's):")
+    add("")
+    add("| bond | confining (MPa) | runs | peak (MPa) | at strain (%) | largest fall | residual 12-15 % | "
+        "cracks 4 / 9 / 15 % | growing | gradual |")
+    add("|---|---|---|---|---|---|---|---|---|---|")
+    rows = {}
+    for group, names, g in seed_groups(ran, confinement_groups(), name, SEEDS):
+        bond = group[0] if confined(group) else group
+        if g is None:
+            add(f"| {label(bond)} | {group[1] if confined(group) else ''} | 0 | | | | | | | |")
+            continue
+        confining = f"{statistics.fmean(g['confining']):g}"
+        rows[group] = ({k: statistics.fmean(v) for k, v in g.items()}, sum(gradual(ran[n]) for n in names), len(names))
+        add(f"| {label(bond)} | {confining} | {len(names)} | {plus_minus(g['peak'], '.2f')} | "
+            f"{plus_minus(g['peak_strain'], '.2f')} | {plus_minus(g['drop'], '.3f')} | {plus_minus(g['residual'], '.3f')} | "
+            f"{statistics.fmean(g['c04']):.0f} / {statistics.fmean(g['c09']):.0f} / {statistics.fmean(g['c15']):.0f} | "
+            f"{plus_minus(g['growing'], '.2f')} | {rows[group][1]} of {len(names)} |")
+    add("")
+    said = []
+    for c in CONFINING:
+        pair = [g for g in CONFINED_GROUPS if g[1] == c and g in rows]
+        if pair:
+            said.append(f"at {c} MPa " + ", ".join(f"{label(g[0])} falls {rows[g][0]['drop']:.3f} of its peak "
+                                                   f"({rows[g][1]} of {rows[g][2]} runs gradual)" for g in pair))
+    low = [g for g in (BRITTLE, (CONFINED_GF, True)) if g in rows]
+    if said and low:
+        # How far each lever moves the mean largest fall: the confining stress (each bond over the confining stresses)
+        # against the fracture energy (the default sample's family with every bond softening, brittle included).
+        by_confining = [rows[g][0]["drop"] for g in rows if (g[0] if confined(g) else g) is BRITTLE]
+        by_gf = [m["drop"] for m in gf_means(ran) if m["peak_strain"] < m["strain_end"] - MEASURED_BEFORE_END]
+        spread = lambda v: max(v) - min(v) if v else 0.0
+        add("What decides the fall: " + "; ".join(said) + "; at the default sample's confining stress, "
+            + ", ".join(f"{label(g)} falls {rows[g][0]['drop']:.3f}" for g in low) + ". With the brittle bond the "
+            f"confining stress moves the mean largest fall over {spread(by_confining):.3f} of the peak; over the "
+            f"fracture energies tried with every bond softening (and the brittle bond; a group whose mean peak comes "
+            f"within {MEASURED_BEFORE_END:g} % of strain of the end of its test left out, its fall not yet seen), "
+            f"G_f moves it over {spread(by_gf):.3f}. "
+            + ("The fall is the sample's more than the bonds': the bonded peak against the friction that holds once "
+               "the band has formed, which the confining stress raises (the residual at 12-15 % in the table)."
+               if spread(by_confining) > spread(by_gf) else
+               "The fracture energy moves the fall as far as the confining stress does over the values tried."))
+        add("")
+
+
+def gf_means(ran):
+    """The mean measures of the brittle bond and of each G_f of every bond softening, at the default sample's
+    confining stress, over the seeds that ran."""
+    means = []
+    for g in (BRITTLE,) + tuple((e, True) for e in ROLLING_ENERGIES):
+        names = [name(g, s) for s in SEEDS if name(g, s) in ran]
+        if names:
+            means.append({k: statistics.fmean(ran[n][k] for n in names)
+                          for k in ("drop", "residual", "peak_strain", "strain_end")})
+    return means
+
+
 def page(data):
     lines = []
     add = lines.append
     ran = {k: measures(v) for k, v in data.items()}
-    missing = [name(gf, s) for gf in GROUPS for s in SEEDS if name(gf, s) not in data]
+    missing = [name(gf, s) for gf in GROUPS + CONFINED_GROUPS for s in SEEDS if name(gf, s) not in data]
     law = next(iter(data.values()))["summary"]["law"]
     kn = law["kn"]
     rnb = [v["summary"][k] for v in data.values() for k in ("rnb_min", "rnb_max")]
@@ -207,7 +288,10 @@ def page(data):
         " (the same fracture energy in tension and shear, the paper's rolling bond), and `biaxial --seed S --bond "
         "softening --gf_n G --gf_s G --rolling softening --gf_r G` for G = "
         + ", ".join(f"{g} J" for g in ROLLING_ENERGIES) + " (every bond softening, rolling too), against the "
-        f"paper's brittle bond (`biaxial --seed S`), seeds {', '.join(map(str, SEEDS))}. Every number and figure here is written by one command, "
+        f"paper's brittle bond (`biaxial --seed S`), seeds {', '.join(map(str, SEEDS))}; and both bonds (every bond "
+        f"softening at G = {CONFINED_GF} J) under a confining stress of "
+        + " and ".join(f"{c} MPa" for c in CONFINING) + f" (`--confining C --strain-end {CONFINED_STRAIN_END}`). "
+        "Every number and figure here is written by one command, "
         "`./examples/studies/softening.sh` (the runs go to `out/softening/`, two at a time under `nice`; a "
         "finished run, there or committed here with the same arguments, is not run again), from each run's `summary.json` and the columns of its "
         "`stress_strain.csv` kept under `img/softening/runs/`; the test `softening.study.page` checks that this "
@@ -325,6 +409,7 @@ def page(data):
         add("")
         verdict(add, ran, summary, rolls)
         add("")
+    confinement(add, ran)
     add("## Figures")
     add("")
     for rolls, _ in FAMILIES:
@@ -335,6 +420,10 @@ def page(data):
                           ("microcracks", "microcracks against axial strain")):
             add(f"![{alt}, {family(rolls)}](img/softening/{figure(what, rolls)})")
             add("")
+    add("Against the confining stress:")
+    add("")
+    add("![deviatoric stress against axial strain, by confining stress](img/softening/stress_strain_confining.svg)")
+    add("")
     add("Crack pattern at 15 % axial strain, seed 1 (the biaxial's own picture, `microcracks_15.svg`):")
     add("")
     for gf in GROUPS:
