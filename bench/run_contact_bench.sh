@@ -67,7 +67,7 @@ awk -F, -v targets="${BENCH_OUT:+$BENCH_OUT/contact_bench.targets.md}" '
   }
   END {
     if (length(ns) == 0) { print "no medians in the output: run with at least 2 repetitions" > "/dev/stderr"; exit 1 }
-    n = split("handwritten minimal plastic_rolling bonded_rolling full_noledger full nonlinear full_damped softening", order, " ")
+    n = split("handwritten minimal plastic_rolling bonded_rolling full_noledger full nonlinear full_damped softening softening_rolling", order, " ")
     parts["handwritten"] = "minimal law written by hand (the floor)"
     parts["minimal"] = "LinearNormal + CoulombTangential"
     parts["plastic_rolling"] = "minimal + PlasticRolling"
@@ -77,6 +77,7 @@ awk -F, -v targets="${BENCH_OUT:+$BENCH_OUT/contact_bench.targets.md}" '
     parts["nonlinear"] = "BondedNormal + BondedTangential + NonlinearRolling + EnergyLedger"
     parts["full_damped"] = "full + ViscousDamping"
     parts["softening"] = "SofteningNormal + SofteningTangential + SimplifiedRolling + EnergyLedger"
+    parts["softening_rolling"] = "SofteningNormal + SofteningTangential + SofteningRolling + EnergyLedger"
     print "| benchmark | parts | scalar | state bytes | 1e5 shuffled | ratio | 1e5 grouped | ratio | 1e4 shuffled | ratio | bonded | sliding |"
     print "|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|"
     split("double float", scalars, " ")

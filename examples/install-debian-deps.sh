@@ -19,7 +19,7 @@ missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
-[[ -n ${1:-} ]] || "$(dirname "$0")/lammps/install-deps.sh"
+[[ -n ${1:-} ]] || "$(dirname "$0")/hosts/lammps/install-deps.sh"
 ((${#missing[@]} == 0)) && exit 0
 if [[ $(id -u) -eq 0 ]]; then
   echo "installing: ${missing[*]}" >&2
