@@ -158,6 +158,18 @@ target_compile_definitions(biaxial_user_bond_tests PRIVATE
 target_link_libraries(biaxial_user_bond_tests PRIVATE dem2d formats microcontact::microcontact microcontact_strict
                                                       Catch2::Catch2WithMain)
 catch_discover_tests(biaxial_user_bond_tests PROPERTIES FAIL_REGULAR_EXPRESSION "No tests ran")
+# The program itself built with them: --help, a run of the user's bond reading its own parameter, summary.json.
+if(TARGET biaxial)
+  add_executable(biaxial_user_bond ${PROJECT_SOURCE_DIR}/examples/apps/biaxial/main.cpp)
+  target_include_directories(biaxial_user_bond PRIVATE ${PROJECT_SOURCE_DIR}/examples/tools/plot)
+  target_compile_definitions(biaxial_user_bond PRIVATE
+                             MICROCONTACT_USER_PARTS="${CMAKE_CURRENT_SOURCE_DIR}/user_bond/user_parts.hpp")
+  target_link_libraries(biaxial_user_bond PRIVATE dem2d formats microcontact::microcontact microcontact_strict)
+  add_test(NAME biaxial.user_bond.run
+           COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/check_user_bond.py $<TARGET_FILE:biaxial_user_bond>
+                   ${CMAKE_CURRENT_BINARY_DIR}/user_bond_run)
+  set_tests_properties(biaxial.user_bond.run PROPERTIES TIMEOUT 300)
+endif()
 
 # docs/boundary_study.md and its figures are what examples/studies/boundary.py writes from the committed runs
 # (docs/img/boundary/runs), and its measure of the lateral servo on runs with a known answer.
