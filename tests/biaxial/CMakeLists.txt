@@ -2,6 +2,7 @@
 add_executable(biaxial_unit_tests test_grading.cpp test_behaviour.cpp test_options.cpp)
 target_include_directories(biaxial_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/examples/apps/biaxial ${PROJECT_SOURCE_DIR}/examples/tools/plot)
 target_link_libraries(biaxial_unit_tests PRIVATE dem2d formats microcontact::microcontact microcontact_strict Catch2::Catch2WithMain)
+target_compile_definitions(biaxial_unit_tests PRIVATE MICROCONTACT_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs")
 catch_discover_tests(biaxial_unit_tests PROPERTIES FAIL_REGULAR_EXPRESSION "No tests ran")
 
 if(TARGET biaxial)

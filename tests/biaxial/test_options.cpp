@@ -1,11 +1,15 @@
 // The options of examples/apps/biaxial, each declared once (options.hpp): the parser, --help, the fingerprint and
 // summary.json's "parameters" all come from declare_options, and every field of Options has a declaration.
 #include <catch2/catch.hpp>
+#include <filesystem>
+#include <fstream>
+#include <map>
 #include <set>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include "doc_quotes.hpp"
 #include "fingerprint.hpp"
 #include "options.hpp"
 
@@ -146,4 +150,35 @@ TEST_CASE("biaxial options: --side-walls and --side-segments", "[biaxial][option
                     "option --side-segments: the segments are read by --side-walls segmented only");
   CHECK_THROWS_WITH(parse({"--side-walls", "segmented", "--side-segments", "0"}),
                     "option --side-segments: '0' must be an integer in [2, 40]");
+}
+
+// A default the docs' prose quotes (<!-- option:NAME -->TEXT<!-- /option -->, NAME the option without "--") is
+// the one declare_options gives, as --help shows it (docs/README.md, "One place for each value").
+TEST_CASE("biaxial options: every default the docs quote is the declared one", "[biaxial][options][docs]") {
+  std::map<std::string, std::string> defaults;
+  const Options o;
+  detail::each_field(o, [&](const Option& option, const auto& field) {
+    using F = std::decay_t<decltype(field)>;
+    if constexpr (std::is_same_v<F, bool>)
+      defaults[option.name.substr(2)] = field ? "on" : "off";
+    else
+      defaults[option.name.substr(2)] = detail::text(field);
+  });
+  int quotes = 0;
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(MICROCONTACT_DOCS_DIR)) {
+    if (entry.path().extension() != ".md") continue;
+    std::ifstream page(entry.path());
+    int number = 0;
+    for (std::string line; std::getline(page, line);) {
+      ++number;
+      for (const formats::DocQuote& q : formats::doc_quotes(line, {"option"})) {
+        CAPTURE(entry.path().string(), number, q.name);
+        ++quotes;
+        CHECK(q.closed);
+        REQUIRE(defaults.count(q.name) == 1);  // an option of the program
+        CHECK(q.text == defaults[q.name]);
+      }
+    }
+  }
+  CHECK(quotes >= 5);
 }

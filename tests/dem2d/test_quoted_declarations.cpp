@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "dem2d/local_damping.hpp"
+#include "doc_quotes.hpp"
 #include "microcontact/part_list.hpp"
 
 namespace {
@@ -61,23 +62,15 @@ std::vector<std::string> misquotes(const std::filesystem::path& page) {
   for (std::string line; std::getline(in, line);) {
     ++number;
     const std::string where = page.string() + ":" + std::to_string(number) + ": ";
-    for (std::size_t at = line.find("<!-- "); at != std::string::npos; at = line.find("<!-- ", at + 1)) {
-      const std::size_t colon = line.find(':', at), head_end = line.find(" -->", at);
-      if (colon == std::string::npos || head_end == std::string::npos || colon > head_end) continue;
-      const std::string kind = line.substr(at + 5, colon - at - 5), name = line.substr(colon + 1, head_end - colon - 1);
-      if (kind != "default" && kind != "range") continue;
-      const std::string close = "<!-- /" + kind + " -->";
-      const std::size_t text_end = line.find(close, head_end);
-      if (text_end == std::string::npos) {
-        problems.push_back(where + "marker " + kind + ":" + name + " is not closed by " + close + " on its line");
-        continue;
-      }
-      const std::string text = line.substr(head_end + 4, text_end - head_end - 4);
-      const mc::ParameterDeclaration* d = named(name);
-      if (!d)
-        problems.push_back(where + "no declaration named '" + name + "'");
-      else if (kind == "default" ? leading_number(text) != d->default_value : text != mc::range_text(d->range))
-        problems.push_back(where + d->name + "'s " + kind + " is quoted as '" + text + "'");
+    for (const formats::DocQuote& q : formats::doc_quotes(line, {"default", "range"})) {
+      const mc::ParameterDeclaration* d = named(q.name);
+      if (!q.closed)
+        problems.push_back(where + "marker " + q.kind + ":" + q.name + " is not closed by <!-- /" + q.kind +
+                           " --> on its line");
+      else if (!d)
+        problems.push_back(where + "no declaration named '" + q.name + "'");
+      else if (q.kind == "default" ? leading_number(q.text) != d->default_value : q.text != mc::range_text(d->range))
+        problems.push_back(where + d->name + "'s " + q.kind + " is quoted as '" + q.text + "'");
     }
     if (line.rfind("| ", 0) != 0) continue;
     const std::vector<std::string> c = cells(line);

@@ -1,5 +1,5 @@
 # tests/formats: the shared formats of examples/tools/formats, against the formats' own definitions.
-add_executable(formats_tests test_lammps_data.cpp test_number.cpp)
+add_executable(formats_tests test_lammps_data.cpp test_number.cpp test_doc_quotes.cpp)
 target_link_libraries(formats_tests PRIVATE formats microcontact_strict Catch2::Catch2WithMain)
 catch_discover_tests(formats_tests PROPERTIES FAIL_REGULAR_EXPRESSION "No tests ran")
 
