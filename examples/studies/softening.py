@@ -231,8 +231,8 @@ def confinement(add, ran):
     for c in CONFINING:
         pair = [g for g in CONFINED_GROUPS if g[1] == c and g in rows]
         if pair:
-            said.append(f"at {c} MPa " + ", ".join(f"{label(g[0])} falls {rows[g][0]['drop']:.3f} of its peak "
-                                                   f"({rows[g][1]} of {rows[g][2]} runs gradual)" for g in pair))
+            said.append(f"at {c} MPa, " + " and ".join(f"{label(g[0])} {rows[g][0]['drop']:.3f} ({rows[g][1]} of "
+                                                        f"{rows[g][2]} runs gradual)" for g in pair))
     low = [g for g in (BRITTLE, (CONFINED_GF, True)) if g in rows]
     if said and low:
         # How far each lever moves the mean largest fall: the confining stress (each bond over the confining stresses)
@@ -240,8 +240,9 @@ def confinement(add, ran):
         by_confining = [rows[g][0]["drop"] for g in rows if (g[0] if confined(g) else g) is BRITTLE]
         by_gf = [m["drop"] for m in gf_means(ran) if m["peak_strain"] < m["strain_end"] - MEASURED_BEFORE_END]
         spread = lambda v: max(v) - min(v) if v else 0.0
-        add("What decides the fall: " + "; ".join(said) + "; at the default sample's confining stress, "
-            + ", ".join(f"{label(g)} falls {rows[g][0]['drop']:.3f}" for g in low) + ". With the brittle bond the "
+        add("What decides the fall: the mean largest fall, over the peak, is "
+            + "; ".join(said) + "; at the default sample's confining stress, "
+            + " and ".join(f"{label(g)} {rows[g][0]['drop']:.3f}" for g in low) + ". With the brittle bond the "
             f"confining stress moves the mean largest fall over {spread(by_confining):.3f} of the peak; over the "
             f"fracture energies tried with every bond softening (and the brittle bond; a group whose mean peak comes "
             f"within {MEASURED_BEFORE_END:g} % of strain of the end of its test left out, its fall not yet seen), "
