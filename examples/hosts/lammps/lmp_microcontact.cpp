@@ -2,6 +2,9 @@
 //   mpirun -np 2 lmp_microcontact -in in.file [-var name value] [-log file] [-screen file]   (docs/lammps.md)
 #include <mpi.h>
 
+#include <cstdio>
+#include <exception>
+
 #include "force.h"
 #include "input.h"
 #include "lammps.h"
@@ -24,7 +27,14 @@ int main(int argc, char** argv) {
   MPI_Init(&argc, &argv);
   auto* lmp = new LAMMPS_NS::LAMMPS(argc, argv, MPI_COMM_WORLD);
   microcontact::lammps::visit_styles(StyleMaps{lmp});
-  lmp->input->file();
+  try {
+    lmp->input->file();
+  } catch (const std::exception& e) {
+    // A LAMMPS built with LAMMPS_EXCEPTIONS throws its errors (Debian's exits in Error itself): end as lmp does,
+    // with the message and a failed status, not with std::terminate.
+    std::fprintf(stderr, "%s\n", e.what());
+    MPI_Abort(MPI_COMM_WORLD, 1);
+  }
   delete lmp;
   MPI_Finalize();
   return 0;
