@@ -3,6 +3,7 @@ include(Catch)
 
 # One folder per concern; each builds its own test executable.
 add_subdirectory(laws)          # the contact laws, Eqs. 1-12, energy identities
+add_subdirectory(spatial)       # the 3D laws on spheres: disc sections, rolling and twisting, objectivity
 add_subdirectory(formats)       # the formats examples/tools/formats shares: LAMMPS data files, numbers as text
 add_subdirectory(contact_path)  # the command-line tool: interface and bad input
 add_subdirectory(laws/user_part)  # a user's own part and its parameter, offered by contact_path
