@@ -13,3 +13,5 @@ add_executable(microcontact_spatial_tests
 )
 target_link_libraries(microcontact_spatial_tests PRIVATE microcontact::microcontact microcontact_strict Catch2::Catch2WithMain)
 catch_discover_tests(microcontact_spatial_tests PROPERTIES FAIL_REGULAR_EXPRESSION "No tests ran")
+# The planar restriction compares with the 2D laws through their test driver.
+target_include_directories(microcontact_spatial_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../laws)

@@ -16,6 +16,9 @@ using microcontact::BondedNormal;
 using microcontact::LinearNormal;
 using microcontact::Parameters;
 
+/// The zero vector, for paths ({} would leave an Eigen vector uninitialised).
+inline const Vector3<double> zero = Vector3<double>::Zero();
+
 /// One point of a path: the cumulative relative motion, in a frame whose normal stays `normal`.
 template <class T>
 struct PathPoint {

@@ -51,7 +51,8 @@ TEST_CASE(
   };
   CHECK_THAT(moment(theta0), WithinRel(m0, 1e-12));
   CHECK_THAT(moment(3 * theta0), WithinRel(m0 / 27, 1e-12));
-  // Energy: elastic triangle, then Simpson on theta in [theta0, 50 theta0], then the (theta_0/theta)^3 tail.
+  // Energy: elastic triangle, then Simpson on theta in [theta0, 50 theta0], then the (theta_0/theta)^3 tail
+  // (Simpson's error on the steep branch is about 1e-8 of the energy).
   const double top = 50 * theta0;
   const int steps = 4000;
   const double h = (top - theta0) / steps;
@@ -60,10 +61,10 @@ TEST_CASE(
   softening *= h / 3;
   const double tail = m0 * theta0 * theta0 * theta0 / (2 * top * top);
   const double energy = 0.5 * m0 * theta0 + softening + tail;
-  CHECK_THAT(energy, WithinRel(m0 * theta0, 1e-9));
+  CHECK_THAT(energy, WithinRel(m0 * theta0, 1e-7));
   // The elastic-brittle spring of slope M_0 / theta_0 holding it breaks at sqrt(2) theta_0 (the 3D Eq. 10).
   const double broken_at = std::sqrt(2 * energy * theta0 / m0);
-  CHECK_THAT(broken_at, WithinRel(std::sqrt(2.0) * theta0, 1e-9));
+  CHECK_THAT(broken_at, WithinRel(std::sqrt(2.0) * theta0, 1e-7));
   // The strip's (theta_0/theta)^2 would have given sqrt(3): the disc's is not it.
   CHECK(std::abs(broken_at - std::sqrt(3.0) * theta0) > 0.1 * theta0);
 }

@@ -22,12 +22,14 @@ struct Frame {
   /// plane), (c) rescaled to its old length |v|. A rigid rotation of the pair changes no magnitude and
   /// so no stored energy; zero stays zero, and a v along n (no tangent direction left) becomes zero.
   Vector3<T> carry(const Vector3<T>& v) const noexcept {
-    const T length2 = v.squaredNorm();
-    Vector3<T> p = v - v.dot(normal) * normal;
-    const T projected2 = p.squaredNorm();
-    if (!(projected2 > T(0))) return Vector3<T>::Zero();
-    p *= std::sqrt(length2 / projected2);
-    return cos_spin * p + sin_spin * normal.cross(p);
+    const Vector3<T> p = v - v.dot(normal) * normal;
+    Vector3<T> q = cos_spin * p + sin_spin * normal.cross(p);
+    const T turned2 = q.squaredNorm();
+    if (!(turned2 > T(0))) return Vector3<T>::Zero();
+    // Rescaled last, so that neither the projection nor the rounding of cos^2 + sin^2 (the same in every
+    // step of a steady spin) can drift the length.
+    q *= std::sqrt(v.squaredNorm() / turned2);
+    return q;
   }
 };
 

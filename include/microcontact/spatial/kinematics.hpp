@@ -94,7 +94,7 @@ template <class T>
 ContactGeometry<T> sphere_wall(const Sphere<T>& i, const Plane<T>& w, T dt) noexcept {
   const T overlap = i.radius - (i.position - w.point).dot(w.normal);
   return detail::geometry(Vector3<T>(-w.normal), overlap, Vector3<T>(i.velocity - w.velocity),
-                          i.radius - T(0.5) * overlap, T(0), i.spin, Vector3<T>::Zero(), i.mass, dt);
+                          i.radius - T(0.5) * overlap, T(0), i.spin, Vector3<T>(Vector3<T>::Zero()), i.mass, dt);
 }
 
 /// The contact point: where the forces of pair_load act.
