@@ -77,6 +77,18 @@ add_test(NAME "Parts: parts.md gives every signature of the contract"
 add_test(NAME "Parts: the contract accepts the complete parts"
          COMMAND ${CMAKE_CXX_COMPILER} -std=c++17 -fsyntax-only -Wall -Wextra -Werror -I${PROJECT_SOURCE_DIR}/include
                  ${CMAKE_CURRENT_SOURCE_DIR}/contract_violation.cpp)
+# A program may include a user's parts header (MICROCONTACT_USER_PARTS) before the library or after it.
+foreach(order "before;-DUSER_PARTS_FIRST" "after;")
+  list(GET order 0 where)
+  list(GET order 1 first)
+  add_test(NAME "Parts: a user's parts header included ${where} the library compiles and is offered"
+           COMMAND ${CMAKE_CXX_COMPILER} -std=c++17 -fsyntax-only -Wall -Wextra -Werror ${first}
+                   "-DMICROCONTACT_USER_PARTS=\"${CMAKE_CURRENT_SOURCE_DIR}/user_part/user_parts.hpp\""
+                   -I${PROJECT_SOURCE_DIR}/include
+                   "-isystem$<JOIN:$<TARGET_PROPERTY:Eigen3::Eigen,INTERFACE_INCLUDE_DIRECTORIES>,;-isystem>"
+                   ${CMAKE_CURRENT_SOURCE_DIR}/user_part/include_order.cpp
+           COMMAND_EXPAND_LISTS)
+endforeach()
 
 # The headers under a strict host's warnings (strict_host.cpp); Eigen stays a system include, as in a host.
 # Once as shipped and once in the check mode (MICROCONTACT_CHECK, docs/using.md).

@@ -5,7 +5,9 @@
 
 #include <cmath>
 
-#include "microcontact/microcontact.hpp"
+#include "microcontact/coupling.hpp"
+#include "microcontact/increment.hpp"
+#include "microcontact/parameters.hpp"
 
 namespace law_test {
 

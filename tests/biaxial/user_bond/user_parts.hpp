@@ -5,6 +5,7 @@
 
 #include "../../laws/hertz_normal.hpp"
 #include "microcontact/normal.hpp"
+#include "microcontact/part_list_base.hpp"
 
 namespace user_bond {
 
