@@ -49,7 +49,7 @@ TEST_CASE(
 }
 
 TEST_CASE(
-    "Spatial kinematics: a sphere rolling without slip on a wall or on a fixed sphere has no shear increment; "
+    "Spatial kinematics: a sphere rolling without slip on a wall or on a fixed sphere has no shear increment, and "
     "its bending is its spin",
     "[spatial][kinematics]") {
   const double dt = 1e-6, radius = 1e-3, overlap = 1e-6;

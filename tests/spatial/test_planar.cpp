@@ -10,7 +10,7 @@ using Catch::Matchers::WithinRel;
 using spatial_test::zero;
 
 TEST_CASE(
-    "Spatial planar restriction: normal and Coulomb shear equal the 2D law's; K_r and the lift-off moment are "
+    "Spatial planar restriction: normal and Coulomb shear equal the 2D law's, K_r and the lift-off moment are "
     "3/4 of the 2D values at the same lift-off rotation F_n / (K_n R) = 2 F_n / (K_n B)",
     "[spatial][planar]") {
   const double width = 4e-4, radius = width / 2, kn = 6.2e8;

@@ -20,7 +20,7 @@ static_assert(noexcept(std::declval<const s3::BondedContactd&>().update(std::dec
                                                                         std::declval<const StepContext<double>&>())));
 static_assert(s3::failure_mode_count == 5 && microcontact::failure_mode_count == 4);
 
-TEST_CASE("Spatial state: a copied state continues exactly like the original; a default one is unbonded",
+TEST_CASE("Spatial state: a copied state continues exactly like the original, and a default one is unbonded",
           "[spatial][state]") {
   spatial_test::DrivenContact<s3::BondedContactd> c;
   c.move_to({1e-5, Eigen::Vector3d(1e-6, 2e-6, 0), Eigen::Vector3d(1e-3, 0, 0), 1e-3});
