@@ -5,6 +5,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 
 #include "microcontact/damping.hpp"
 #include "microcontact/normal.hpp"
@@ -21,16 +22,51 @@
 
 namespace microcontact {
 
+/// The bundled parts of slot S, in the order the hosts offer them.
+template <Slot S>
+struct BundledParts;
+template <>
+struct BundledParts<Slot::normal> {
+  using list = PartList<LinearNormal, BondedNormal, SofteningNormal>;  // Eq. 1, softening.md
+};
+template <>
+struct BundledParts<Slot::tangential> {
+  using list = PartList<NoTangential, CoulombTangential, BondedTangential, SofteningTangential>;  // Eq. 2
+};
+template <>
+struct BundledParts<Slot::rolling> {
+  using list = PartList<NoRolling, PlasticRolling, SimplifiedRolling, NonlinearRolling, SofteningRolling>;  // 3-11
+};
+template <>
+struct BundledParts<Slot::damping> {
+  using list = PartList<NoDamping, ViscousDamping>;
+};
+
+/// Refuses a user's part P of slot S that is named like a bundled part of S, which a host could never choose.
+template <Slot S, template <class> class P>
+struct UserPartName {
+  static constexpr bool is_new = !BundledParts<S>::list::names_a_part(P<double>::name);
+  static_assert(is_new,
+                "microcontact::UserParts (MICROCONTACT_USER_PARTS): a user's part has the name of a bundled part of "
+                "its slot, so no host could choose it: rename the part");
+};
+
+/// The parts of slot S a host offers: the bundled ones, then the user's; the bundled ones alone while a user's
+/// part is refused, so that no error of a list that repeats a name follows the refusal.
+template <Slot S, class User = typename UserParts<S>::list>
+struct OfferedParts;
+template <Slot S, template <class> class... User>
+struct OfferedParts<S, PartList<User...>> {
+  using type = std::conditional_t<(UserPartName<S, User>::is_new && ...),
+                                  typename JoinedParts<typename BundledParts<S>::list, PartList<User...>>::type,
+                                  typename BundledParts<S>::list>;
+};
+
 /// The parts of each slot a host offers: the bundled ones, then the user's.
-using NormalParts = JoinedParts<PartList<LinearNormal, BondedNormal, SofteningNormal>,  // Eq. 1, softening.md
-                                UserParts<Slot::normal>::list>::type;
-using TangentialParts =
-    JoinedParts<PartList<NoTangential, CoulombTangential, BondedTangential, SofteningTangential>,  // Eq. 2
-                UserParts<Slot::tangential>::list>::type;
-using RollingParts =
-    JoinedParts<PartList<NoRolling, PlasticRolling, SimplifiedRolling, NonlinearRolling, SofteningRolling>,  // 3-11
-                UserParts<Slot::rolling>::list>::type;
-using DampingParts = JoinedParts<PartList<NoDamping, ViscousDamping>, UserParts<Slot::damping>::list>::type;
+using NormalParts = OfferedParts<Slot::normal>::type;
+using TangentialParts = OfferedParts<Slot::tangential>::type;
+using RollingParts = OfferedParts<Slot::rolling>::type;
+using DampingParts = OfferedParts<Slot::damping>::type;
 
 /// Every parameter some offered part reads: what a host's input may name.
 constexpr ParameterList offered_parameters() {

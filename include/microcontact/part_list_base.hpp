@@ -32,6 +32,9 @@ constexpr std::size_t count_named(const char* name) {
 /// per part with `visit`; the names and the parameters come from the parts, so no table repeats them.
 template <template <class> class... Parts>
 struct PartList {
+  static_assert(((detail::count_named<Parts...>(Parts<double>::name) == 1) && ...),
+                "microcontact::PartList: two parts of one list share a name, and a host could choose only the "
+                "first: rename one");
   /// The parts themselves, for code that instantiates each: `Sink<Parts...>`.
   template <template <template <class> class...> class Sink>
   using apply = Sink<Parts...>;
@@ -95,7 +98,7 @@ struct JoinedParts<PartList<A...>, PartList<B...>> {
 /// A user's own parts of slot S, offered by every host after the bundled ones: a header named by the
 /// macro MICROCONTACT_USER_PARTS (the CMake option of the same name, for the bundled hosts) includes this one and
 /// specialises it, e.g. `template <> struct microcontact::UserParts<microcontact::Slot::normal> { using list =
-/// microcontact::PartList<my::HertzNormal>; };` (docs/laws/parts.md).
+/// microcontact::PartList<my::HertzNormal>; };` (docs/laws/parts.md). Each name must be new to its slot.
 template <Slot S>
 struct UserParts {
   using list = PartList<>;

@@ -77,6 +77,23 @@ add_test(NAME "Parts: parts.md gives every signature of the contract"
 add_test(NAME "Parts: the contract accepts the complete parts"
          COMMAND ${CMAKE_CXX_COMPILER} -std=c++17 -fsyntax-only -Wall -Wextra -Werror -I${PROJECT_SOURCE_DIR}/include
                  ${CMAKE_CURRENT_SOURCE_DIR}/contract_violation.cpp)
+# A name is a part's in its slot (docs/laws/parts.md): user_part/part_names.cpp gives a user's rolling parts a
+# bundled part's name, or one name twice, and the build must stop with the message that says so.
+add_test(NAME "Parts: a user's part named like a bundled part of its slot is refused, naming the slot and the part"
+         COMMAND ${CMAKE_CXX_COMPILER} -std=c++17 -fsyntax-only -DCLASH_BUNDLED -I${PROJECT_SOURCE_DIR}/include
+                 ${CMAKE_CURRENT_SOURCE_DIR}/user_part/part_names.cpp)
+set(refused "UserPartName<microcontact::Slot::rolling, user_part::MyPlastic>")
+set(rename "a user's part has the name of a bundled part of its slot, so no host could choose it: rename the part")
+set_tests_properties("Parts: a user's part named like a bundled part of its slot is refused, naming the slot and the part"
+                     PROPERTIES PASS_REGULAR_EXPRESSION "${refused}.*${rename}|${rename}.*${refused}")
+add_test(NAME "Parts: two parts of one list sharing a name are refused"
+         COMMAND ${CMAKE_CXX_COMPILER} -std=c++17 -fsyntax-only -DCLASH_USER -I${PROJECT_SOURCE_DIR}/include
+                 ${CMAKE_CURRENT_SOURCE_DIR}/user_part/part_names.cpp)
+set_tests_properties("Parts: two parts of one list sharing a name are refused" PROPERTIES PASS_REGULAR_EXPRESSION
+                     "two parts of one list share a name, and a host could choose only the first: rename one")
+add_test(NAME "Parts: a user's parts with new names are offered after the bundled ones"
+         COMMAND ${CMAKE_CXX_COMPILER} -std=c++17 -fsyntax-only -Wall -Wextra -Werror -I${PROJECT_SOURCE_DIR}/include
+                 ${CMAKE_CURRENT_SOURCE_DIR}/user_part/part_names.cpp)
 # A program may include a user's parts header (MICROCONTACT_USER_PARTS) before the library or after it.
 foreach(order "before;-DUSER_PARTS_FIRST" "after;")
   list(GET order 0 where)
