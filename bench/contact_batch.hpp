@@ -10,6 +10,7 @@
 #include <numeric>
 #include <random>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "microcontact/increment.hpp"
@@ -61,6 +62,10 @@ struct StepIncrements {
     }
     return in;
   }
+  template <class F>
+  void for_each_array(F f) {
+    for (auto* v : {&overlap, &d_shear, &d_rotation, &normal_velocity, &shear_velocity, &effective_mass}) f(*v);
+  }
 };
 
 /// The batch: a preload that takes each contact from zero to its working forces in one step,
@@ -70,19 +75,34 @@ struct StepIncrements {
 /// drift either). Regimes are assigned at random: the order of the contacts is shuffled.
 template <class T>
 struct ContactBatch {
+  using Response = microcontact::Response<T>;
   std::vector<Regime> regime;
   std::vector<Increment<T>> preload;
   std::array<StepIncrements<T>, 2> steps;
   StepContext<T> context;
 
   std::size_t size() const noexcept { return regime.size(); }
+  /// Calls f on each per-contact array (grouped_by_bond reorders them all).
+  template <class F>
+  void for_each_array(F f) {
+    f(regime);
+    f(preload);
+    for (auto& step : steps) step.for_each_array(f);
+  }
+};
+
+/// The draws of a batch: uniform in [lo, hi), and a random sign.
+struct Draws {
+  std::mt19937_64 rng;
+  double uniform(double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); }
+  double sign() { return std::bernoulli_distribution(0.5)(rng) ? 1.0 : -1.0; }
 };
 
 template <class T>
 ContactBatch<T> make_batch(const Parameters<double>& p, const BatchSpec& spec = {}) {
-  std::mt19937_64 rng(spec.seed);
-  const auto uniform = [&rng](double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); };
-  const auto sign = [&rng]() { return std::bernoulli_distribution(0.5)(rng) ? 1.0 : -1.0; };
+  Draws draw{std::mt19937_64(spec.seed)};
+  const auto uniform = [&draw](double lo, double hi) { return draw.uniform(lo, hi); };
+  const auto sign = [&draw]() { return draw.sign(); };
   const double kr = p[microcontact::parameters::kn] * p[microcontact::parameters::width] *
                     p[microcontact::parameters::width] / 12;  // Eq. 4
   const double sixth_width = p[microcontact::parameters::width] / 6;
@@ -92,11 +112,7 @@ ContactBatch<T> make_batch(const Parameters<double>& p, const BatchSpec& spec = 
   b.context.rnb = T(spec.rnb);
   b.regime.resize(spec.size);
   b.preload.resize(spec.size);
-  for (auto& step : b.steps) {
-    for (auto* v : {&step.overlap, &step.d_shear, &step.d_rotation, &step.normal_velocity, &step.shear_velocity,
-                    &step.effective_mass})
-      v->resize(spec.size);
-  }
+  for (auto& step : b.steps) step.for_each_array([&spec](auto& v) { v.resize(spec.size); });
   for (std::size_t i = 0; i < spec.size; ++i) {
     const double draw = uniform(0, 1);
     const Regime regime = draw < spec.bonded                  ? Regime::bonded
@@ -150,25 +166,17 @@ ContactBatch<T> make_batch(const Parameters<double>& p, const BatchSpec& spec = 
 
 /// The first `n` contacts of `b`, the bonded ones first (in their order), then the others: the order
 /// of a host that keeps its bonded contacts apart, so that the bonded/unbonded branch is predictable.
-template <class T>
-ContactBatch<T> grouped_by_bond(const ContactBatch<T>& b, std::size_t n) {
+template <class Batch>
+Batch grouped_by_bond(const Batch& b, std::size_t n) {
   std::vector<std::size_t> order(n);
   std::iota(order.begin(), order.end(), std::size_t(0));
   std::stable_partition(order.begin(), order.end(), [&b](std::size_t i) { return b.regime[i] == Regime::bonded; });
-  const auto pick = [&order](const auto& from) {
-    std::remove_cv_t<std::remove_reference_t<decltype(from)>> to(order.size());
-    for (std::size_t k = 0; k < order.size(); ++k) to[k] = from[order[k]];
-    return to;
-  };
-  ContactBatch<T> g;
-  g.context = b.context;
-  g.regime = pick(b.regime);
-  g.preload = pick(b.preload);
-  for (int k = 0; k < 2; ++k) {
-    const StepIncrements<T>& from = b.steps[k];
-    g.steps[k] = {pick(from.overlap),         pick(from.d_shear),        pick(from.d_rotation),
-                  pick(from.normal_velocity), pick(from.shear_velocity), pick(from.effective_mass)};
-  }
+  Batch g = b;
+  g.for_each_array([&order](auto& v) {
+    std::remove_reference_t<decltype(v)> picked(order.size());
+    for (std::size_t k = 0; k < order.size(); ++k) picked[k] = v[order[k]];
+    v = std::move(picked);
+  });
   return g;
 }
 
