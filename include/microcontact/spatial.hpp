@@ -15,5 +15,6 @@
 #include "microcontact/spatial/part_contract.hpp"
 #include "microcontact/spatial/rolling.hpp"
 #include "microcontact/spatial/tangential.hpp"
+#include "microcontact/spatial/time_step.hpp"
 #include "microcontact/spatial/twisting.hpp"
 #include "microcontact/spatial/vector.hpp"

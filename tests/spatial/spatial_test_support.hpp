@@ -86,6 +86,37 @@ struct DrivenContact {
   }
 };
 
+/// A sphere of mass m and radius r (I = 2/5 m r^2) just touching the wall z = 0, the contact of law `Law`
+/// bonded, integrated by leapfrog: positions at the steps, velocities and spins at mid-step.
+template <class Law>
+struct SphereOnWall {
+  using T = typename Law::Scalar;
+  Law law;
+  typename Law::State state{};
+  StepContext<T> step;
+  Sphere<T> sphere;
+  T inertia;
+  Plane<T> wall{};
+  Response<T> last{};
+
+  SphereOnWall(const Parameters<T>& p, T mass, T radius, T dt, T rnb)
+      : law(p), step{dt, rnb}, inertia(T(0.4) * mass * radius * radius) {
+    law.install_bond(state);
+    sphere.position = Vector3<T>(T(0), T(0), radius);
+    sphere.radius = radius;
+    sphere.mass = mass;
+  }
+
+  void advance() {
+    sphere.position += step.dt * sphere.velocity;
+    const ContactGeometry<T> g = sphere_wall(sphere, wall, step.dt);
+    last = law.update(state, g.increment, step);
+    const PairLoad<T> load = pair_load(g, last);
+    sphere.velocity += (step.dt / sphere.mass) * load.force_i;
+    sphere.spin += (step.dt / inertia) * load.torque_i;
+  }
+};
+
 template <class... Tuples>
 using tuple_cat_t = decltype(std::tuple_cat(std::declval<Tuples>()...));
 
