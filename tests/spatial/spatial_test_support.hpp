@@ -29,8 +29,8 @@ struct PathPoint {
 };
 
 /// A contact of law `Law` moved along a path with n fixed, with its ledger and the work done on it:
-/// the trapezoid rule on the spring loads (before and after the step) plus the dashpot force (response
-/// minus spring force, constant over the step) times the increment.
+/// the trapezoid rule on the spring loads (before and after the step) plus the dashpot loads (response
+/// minus spring load, constant over the step) times the increment.
 template <class Law, class Ledger = EnergyLedger<typename Law::Scalar>>
 struct DrivenContact {
   using T = typename Law::Scalar;
@@ -67,8 +67,8 @@ struct DrivenContact {
     const Vector3<T> fs1 = law.shear_force(state), m1 = law.bending_moment(state);
     const T wn = (T(0.5) * (fn0 + fn1) + (last.fn - fn1)) * d_normal;
     const T ws = (T(0.5) * (fs0 + fs1) + (last.fs - fs1)).dot(in.d_shear);
-    const T wr = T(0.5) * (m0 + m1).dot(in.d_bending);
-    const T wt = T(0.5) * (mt0 + mt1) * in.d_twist;
+    const T wr = (T(0.5) * (m0 + m1) + (last.m_bending - m1)).dot(in.d_bending);
+    const T wt = (T(0.5) * (mt0 + mt1) + (last.m_twist - mt1)) * in.d_twist;
     work += wn + ws + wr + wt;
     gross_work += std::abs(wn) + std::abs(ws) + std::abs(wr) + std::abs(wt);
     at = next;
@@ -127,7 +127,7 @@ using Normals = Parts<LinearNormal, BondedNormal>;
 using Tangentials = Parts<NoTangential, CoulombTangential, BondedTangential>;
 using Rollings = Parts<NoRolling, PlasticRolling, SimplifiedRolling>;
 using Twistings = Parts<NoTwisting, PlasticTwisting, BondedTwisting>;
-using Dampings = Parts<NoDamping, ViscousDamping>;
+using Dampings = Parts<NoDamping, ViscousDamping, ViscousMomentDamping>;
 
 template <class T, template <class> class N, template <class> class S, template <class> class R,
           template <class> class W, class D>
@@ -166,7 +166,7 @@ struct Compose<T, Parts<N...>> {
 };
 template <class T>
 using AllCompositions = typename Compose<T, Normals>::type;
-static_assert(std::tuple_size_v<AllCompositions<double>> == 2 * (1 * 3 + 2 * 3 * 3) * 2);
+static_assert(std::tuple_size_v<AllCompositions<double>> == 2 * (1 * 3 + 2 * 3 * 3) * 3);
 
 /// A random unit vector normal to `n`.
 template <class T>

@@ -118,8 +118,8 @@ class ContactLaw {
 
   /// Advances one contact by one step: noexcept, allocation-free, no globals. Preconditions (not
   /// re-checked): finite increments, a unit `normal` with d_shear and d_bending normal to it, step.rnb
-  /// finite and >= 0, and for dashpots a finite dt, velocities and effective_mass >= 0. With
-  /// MICROCONTACT_CHECK the scalar inputs and the loads returned are checked.
+  /// finite and >= 0, and for dashpots a finite dt (> 0 for the moment dashpots), velocities and
+  /// effective_mass >= 0. With MICROCONTACT_CHECK the scalar inputs and the loads returned are checked.
   template <class Ledger = NullLedger>
   Response<T> update(State& s, const Increment<T>& in, const StepContext<T>& step, Ledger& ledger) const noexcept {
     if constexpr (checked) check_increment(s, in, step);
@@ -307,17 +307,25 @@ class ContactLaw {
         if (r.broke != Failure::none) c = coupling(s, c.rnb);
       }
       const bool shear_held = c.bonded && TangentialPart::bonded;
-      const T shear_limit = shear_held ? std::numeric_limits<T>::infinity() : tangential_.limit(c);
-      T kn_root = kn_root_, ks_root = ks_root_;
-      if constexpr (!microcontact::contract::constant_stiffness<NormalPart>()) kn_root = std::sqrt(c.kn);
-      if constexpr (!microcontact::contract::constant_stiffness<TangentialPart>()) ks_root = std::sqrt(c.ks);
-      const T work = damping_.apply(r, in, step, c, kn_root, ks_root, shear_limit);
+      DashpotInput<T> d;
+      d.kn_root = kn_root_;
+      d.ks_root = ks_root_;
+      if constexpr (!microcontact::contract::constant_stiffness<NormalPart>()) d.kn_root = std::sqrt(c.kn);
+      if constexpr (!microcontact::contract::constant_stiffness<TangentialPart>()) d.ks_root = std::sqrt(c.ks);
+      d.shear_limit = shear_held ? infinity : tangential_.limit(c);
+      if constexpr (DampingPart::moments) {
+        d.rolling_limit = c.bonded && RollingPart::bonded ? infinity : rolling_.limit(c);
+        d.twisting_limit = c.bonded && TwistingPart::bonded ? infinity : twisting_.limit(c);
+      }
+      const T work = damping_.apply(r, in, step, c, d);
       if constexpr (Ledger::enabled) microcontact::detail::tally(ledger.damping, work);
     } else {
       (void)s, (void)in, (void)step, (void)c, (void)ledger;
     }
     return r;
   }
+
+  static constexpr T infinity = std::numeric_limits<T>::infinity();
 
   NormalPart normal_;
   TangentialPart tangential_;

@@ -7,6 +7,7 @@
 
 #include "microcontact/part_contract.hpp"
 #include "microcontact/spatial/coupling.hpp"
+#include "microcontact/spatial/damping.hpp"
 #include "microcontact/spatial/increment.hpp"
 #include "microcontact/spatial/vector.hpp"
 
@@ -53,9 +54,11 @@ MICROCONTACT_DETECT(has_compliance, S<P>(std::as_const(part<P>()).compliance(std
 MICROCONTACT_DETECT(has_limit, S<P>(std::as_const(part<P>()).limit(coupling<P>())))
 MICROCONTACT_DETECT(has_bond_shear, S<P>(std::as_const(part<P>()).bond_shear(S<P>())))
 MICROCONTACT_DETECT(has_mirror, P::mirror(state<P>()))
-MICROCONTACT_DETECT(has_apply, S<P>(std::as_const(part<P>()).apply(std::declval<Response<S<P>>&>(), increment<P>(),
-                                                                   std::declval<const StepContext<S<P>>&>(),
-                                                                   coupling<P>(), S<P>(), S<P>(), S<P>())))
+MICROCONTACT_DETECT(has_apply,
+                    S<P>(std::as_const(part<P>()).apply(std::declval<Response<S<P>>&>(), increment<P>(),
+                                                        std::declval<const StepContext<S<P>>&>(), coupling<P>(),
+                                                        std::declval<const DashpotInput<S<P>>&>())))
+MICROCONTACT_DETECT(has_moments, std::integral_constant<bool, P::moments>())
 #undef MICROCONTACT_DETECT
 
 /// A spring of a 3D slot, its load a Vector3<T> (`vector`) or a T; the messages name the member missing.
@@ -120,7 +123,10 @@ constexpr bool damping_part() {
     static_assert(
         detail::has_apply<P, false>::value,
         "spatial damping part contract: missing 'T apply(spatial::Response<T>&, const spatial::Increment<T>&, "
-        "const StepContext<T>&, const spatial::Coupling<T>&, T kn_root, T ks_root, T shear_limit) const'");
+        "const StepContext<T>&, const spatial::Coupling<T>&, const spatial::DashpotInput<T>&) const'");
+    static_assert(detail::has_moments<P, false>::value,
+                  "spatial damping part contract: missing 'static constexpr bool moments' (whether it has rolling "
+                  "and twisting dashpots)");
   }
   return true;
 }
