@@ -21,3 +21,9 @@ set_tests_properties("bench: the targets' rows of a partial run" PROPERTIES
   FAIL_REGULAR_EXPRESSION "inf|nan")
 # The benchmarks' scripts reach into examples/ only for its shared folders, plot and formats (docs/README.md).
 add_test(NAME bench.folders COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/check_folders.py ${PROJECT_SOURCE_DIR})
+# The hand-written 3D floor gives the library law's responses on the whole 3D batch (checked by microcontact_bench
+# before anything is timed; a filter that matches nothing times nothing).
+if(MICROCONTACT_BUILD_BENCH)
+  add_test(NAME "bench: the hand-written 3D floor gives the library law's responses"
+           COMMAND microcontact_bench --benchmark_filter=^$)
+endif()
