@@ -541,3 +541,292 @@ TEST_CASE("contact_path: --help prints the usage and exits 0 and an unwritable s
     CHECK(WEXITSTATUS(wait_status) == 1);
   }
 }
+
+// --- 3D: contact_path --dimension 3, the laws on spheres with the normal along z (docs/laws/spatial.md) ---
+
+namespace {
+
+constexpr double radius = 2e-4;                   // bond_radius's default
+constexpr double kr3 = kn * radius * radius / 4;  // K_r = K_n R^2 / 4
+constexpr double kt = ks * radius * radius / 2;   // K_t = K_s R^2 / 2
+const double sqrt2 = std::sqrt(2.0);
+const std::vector<std::string> spatial_paths{"bend_oblique_to_break.csv", "shear_twist_to_break.csv",
+                                             "twist_to_break.csv"};
+
+Table run_spatial(const std::string& name, const std::string& options = "") {
+  return run_table(name, "--dimension 3 " + options);
+}
+
+/// The compositions of a file of tests/contact_path/golden/spatial, each named normal/tangential/rolling/twisting.
+std::vector<std::pair<std::string, Table>> golden_laws(const std::string& name) {
+  std::istringstream in(slurp(std::string(CONTACT_PATH_GOLDEN) + "/" + name));
+  std::string header, line;
+  std::getline(in, header);
+  REQUIRE(header.rfind("law,", 0) == 0);
+  std::vector<std::pair<std::string, std::string>> csv;
+  while (std::getline(in, line)) {
+    const auto comma = line.find(',');
+    if (comma > 0) csv.emplace_back(line.substr(0, comma), header.substr(4) + "\n");
+    REQUIRE(!csv.empty());
+    csv.back().second += line.substr(comma + 1) + "\n";
+  }
+  std::vector<std::pair<std::string, Table>> laws;
+  for (const auto& [law, text] : csv) laws.emplace_back(law, parse(text));
+  return laws;
+}
+
+/// One spring of a 3D law as the path drives it: its columns, its load's columns, its stiffness, and its
+/// unbonded limit at the normal force fn.
+struct Spring3 {
+  std::vector<const char*> path, load;
+  double k;
+  double (*limit)(double fn);
+};
+
+double norm(const Table& t, const std::vector<const char*>& columns, std::size_t row) {
+  double sum = 0;
+  for (const char* c : columns) sum += t[c][row] * t[c][row];
+  return std::sqrt(sum);
+}
+
+}  // namespace
+
+TEST_CASE("3D: the output header is exactly the documented one", "[contact_path][3d]") {
+  const Result r = run_path("twist_to_break.csv", "--dimension 3");
+  REQUIRE(r.status == 0);
+  CHECK(r.out.substr(0, r.out.find('\n')) ==
+        "un,us_x,us_y,theta_x,theta_y,theta_z,eps,fn,fs_x,fs_y,m_x,m_y,m_z,rnb,bonded,failure,e_strain,e_slip,e_roll,"
+        "e_twist,e_bond,e_exchange,work");
+  CHECK(parse(r.out).size() == 37);
+}
+
+TEST_CASE(
+    "3D golden: every composition breaks where docs/laws/spatial.md says, is elastic or at its limit, and "
+    "work + exchange = stored + ledger per row",
+    "[contact_path][3d][golden]") {
+  const std::string path = GENERATE_REF(from_range(spatial_paths));
+  const auto laws = golden_laws(path);
+  CHECK(laws.size() == 63);  // 3 normal x (2 tangential x 3 rolling x 3 twisting + 3 rolling without twisting)
+  for (const auto& [law, t] : laws) {
+    INFO(path << " " << law);
+    std::istringstream names(law);
+    std::string normal, tangential, rolling, twisting;
+    std::getline(names, normal, '/'), std::getline(names, tangential, '/'), std::getline(names, rolling, '/');
+    std::getline(names, twisting, '/');
+    const Spring3 springs[] = {
+        {{"us_x", "us_y"}, {"fs_x", "fs_y"}, tangential == "none" ? 0 : ks, [](double fn) { return mu * fn; }},
+        {{"theta_x", "theta_y"},
+         {"m_x", "m_y"},
+         rolling == "none" ? 0 : kr3,
+         [](double fn) { return fn * radius / 4; }},
+        {{"theta_z"}, {"m_z"}, twisting == "none" ? 0 : kt, [](double fn) { return 2.0 / 3 * mu * fn * radius; }}};
+    const bool bonded_part[] = {tangential == "bonded", rolling == "simplified", twisting == "bonded"};
+    const bool has_bond = normal != "linear" || bonded_part[0] || bonded_part[1] || bonded_part[2];
+    // The break the docs give, from the elastic loads of the path: tension, the edge shear (named by its
+    // larger share), rolling (the 3D Eq. 11).
+    std::size_t b = t.size();
+    std::string mode = "none";
+    for (std::size_t i = 0; i < t.size() && b == t.size(); ++i) {
+      const double fn = kn * t["un"][i], fs = ks * norm(t, springs[0].path, i), mb = kr3 * norm(t, springs[1].path, i);
+      const double shear = bonded_part[0] ? fs : 0,
+                   twist = bonded_part[2] ? sqrt2 * kt * std::abs(t["theta_z"][i]) / radius : 0;
+      if (normal != "linear" && -fn > rnb) {
+        mode = "tension";
+      } else if (shear + twist > rtb) {
+        mode = shear >= twist ? "shear" : "twisting";
+      } else if (bonded_part[1] && mb > (sqrt2 * rnb + fn) * radius / 4) {
+        mode = "rolling";
+      }
+      if (mode != "none") b = i;
+    }
+    CHECK((has_bond || b == t.size()));
+    double bound = 0;
+    for (std::size_t i = 0; i < t.size(); ++i) {
+      INFO("row " << i + 2);
+      CHECK(t["bonded"][i] == (has_bond && i < b ? 1 : 0));
+      CHECK(t.failure[i] == (i < b ? "none" : mode));
+      const double fn = kn * t["un"][i];
+      CHECK_THAT(t["fn"][i], WithinRel(fn, printed));
+      for (std::size_t s = 0; s < 3; ++s) {
+        const Spring3& spring = springs[s];
+        const double limit = spring.limit(fn), load = norm(t, spring.load, i);
+        const bool intact = bonded_part[s] && i < b;
+        for (std::size_t c = 0; c < spring.path.size(); ++c) {
+          const double q = t[spring.path[c]][i], dq = q - (i ? t[spring.path[c]][i - 1] : 0);
+          const double f = t[spring.load[c]][i], before = i ? t[spring.load[c]][i - 1] : 0;
+          if (intact) {
+            CHECK_THAT(f, WithinRel(spring.k * q, printed) || WithinAbs(0, 1e-12));
+          } else if (i != b && load < limit * (1 - 1e-9)) {  // inside its limit: the step was elastic
+            CHECK_THAT(f, WithinAbs(before + spring.k * dq, 1e-9 * std::max(limit, 1.0)));
+          }
+          if (i == b) bound += 0.5 * std::abs(before + spring.k * dq - f) * std::abs(dq);
+        }
+        if (!intact) CHECK(load <= limit * (1 + 1e-9) + 1e-15);
+      }
+      if (i == b) {
+        bound += 0.5 * std::abs(fn - t["fn"][i]) * std::abs(t["un"][i] - (i ? t["un"][i - 1] : 0));
+        const Spring3& broken = springs[mode == "shear" ? 0 : mode == "rolling" ? 1 : 2];
+        CHECK_THAT(norm(t, broken.load, i), WithinRel(broken.limit(fn), printed));  // dropped onto its limit
+      }
+      const double balance =
+          t["e_strain"][i] + t["e_slip"][i] + t["e_roll"][i] + t["e_twist"][i] + t["e_bond"][i] - t["e_exchange"][i];
+      CHECK(std::abs(t["work"][i] - balance) <= bound + 1e-8 * std::abs(t["work"][i]) + 1e-15);
+    }
+  }
+}
+
+TEST_CASE("3D: the bundled paths break the bonded law where docs/laws/spatial.md says", "[contact_path][3d]") {
+  const double fn = fn_compressed;
+  SECTION("bend_oblique_to_break: rolling at |M_b| > (sqrt(2) R_nb + F_n) R / 4, then F_n R / 4 along the axis") {
+    const Table t = run_spatial("bend_oblique_to_break.csv");
+    const std::size_t b = first_broken(t);
+    REQUIRE(b < t.size());
+    CHECK(t.failure[b] == "rolling");
+    const auto bending = [&](std::size_t i) { return std::hypot(t["theta_x"][i], t["theta_y"][i]); };
+    const double strength = (sqrt2 * rnb + fn) * radius / 4;
+    CHECK(kr3 * bending(b - 1) <= strength);
+    CHECK(kr3 * bending(b) > strength);
+    CHECK_THAT(t["m_x"][b], WithinRel(0.6 * fn * radius / 4, printed));
+    CHECK_THAT(t["m_y"][b], WithinRel(0.8 * fn * radius / 4, printed));
+  }
+  SECTION("twist_to_break: twisting at |M_t| > R_tb R / sqrt(2), then (2/3) mu F_n R") {
+    const Table t = run_spatial("twist_to_break.csv");
+    const std::size_t b = first_broken(t);
+    REQUIRE(b < t.size());
+    CHECK(t.failure[b] == "twisting");
+    CHECK(kt * t["theta_z"][b - 1] <= rtb * radius / sqrt2);
+    CHECK(kt * t["theta_z"][b] > rtb * radius / sqrt2);
+    CHECK_THAT(t["m_z"][b], WithinRel(2.0 / 3 * mu * fn * radius, printed));
+    CHECK_THAT(t["e_bond"][b],
+               WithinRel(0.5 * (std::pow(kt * t["theta_z"][b], 2) - std::pow(t["m_z"][b], 2)) / kt, printed));
+  }
+  SECTION("shear_twist_to_break: |F_s| + sqrt(2) |M_t| / R > R_tb, named shear by the larger share") {
+    const Table t = run_spatial("shear_twist_to_break.csv");
+    const std::size_t b = first_broken(t);
+    REQUIRE(b < t.size());
+    CHECK(t.failure[b] == "shear");
+    const auto edge = [&](std::size_t i) {
+      return ks * std::hypot(t["us_x"][i], t["us_y"][i]) + sqrt2 * kt * t["theta_z"][i] / radius;
+    };
+    CHECK(edge(b - 1) <= rtb);
+    CHECK(edge(b) > rtb);
+    CHECK_THAT(std::hypot(t["fs_x"][b], t["fs_y"][b]), WithinRel(mu * fn, printed));
+  }
+}
+
+TEST_CASE("3D: --bond_radius, --rnb and --unbonded act as docs/laws/spatial.md says", "[contact_path][3d]") {
+  SECTION("with R = 1e-4 m the bent bond survives 0.24 rad and unloads elastically with K_r = K_n R^2 / 4") {
+    const double r = 1e-4, kr_r = kn * r * r / 4;
+    REQUIRE((sqrt2 * rnb + fn_compressed) / (kn * r) > 0.24);
+    const Table t = run_spatial("bend_oblique_to_break.csv", "--bond_radius 1e-4");
+    for (std::size_t i = 0; i < t.size(); ++i) {
+      CHECK(t["bonded"][i] == 1);
+      CHECK_THAT(t["m_y"][i], WithinRel(kr_r * t["theta_y"][i], printed) || WithinAbs(0, 1e-12));
+    }
+    CHECK_THAT(t["work"].back(), WithinRel(0.5 * fn_compressed * compression, printed));  // all returned
+  }
+  SECTION("--rnb 5000 breaks the bent bond at (sqrt(2) 5000 + F_n) R / 4") {
+    const Table t = run_spatial("bend_oblique_to_break.csv", "--rnb 5000");
+    const std::size_t b = first_broken(t);
+    REQUIRE(b < t.size());
+    const double strength = (sqrt2 * 5000 + fn_compressed) * radius / 4;
+    CHECK(kr3 * std::hypot(t["theta_x"][b - 1], t["theta_y"][b - 1]) <= strength);
+    CHECK(kr3 * std::hypot(t["theta_x"][b], t["theta_y"][b]) > strength);
+  }
+  SECTION("--unbonded: M_t never exceeds (2/3) mu F_n R, and no bond is there to break") {
+    const Table t = run_spatial("twist_to_break.csv", "--unbonded");
+    for (std::size_t i = 0; i < t.size(); ++i) {
+      CHECK(t["bonded"][i] == 0);
+      CHECK(t.failure[i] == "none");
+      CHECK(std::abs(t["m_z"][i]) <= 2.0 / 3 * mu * kn * t["un"][i] * radius * (1 + printed));
+    }
+  }
+  SECTION("--tangential none: the twisting part is none by default, so no twisting moment") {
+    const Table t = run_spatial("twist_to_break.csv", "--tangential none");
+    for (std::size_t i = 0; i < t.size(); ++i) CHECK(t["m_z"][i] == 0);
+  }
+}
+
+TEST_CASE("3D: a path on stdin with its columns in any order and an eps column gives the same output",
+          "[contact_path][3d]") {
+  const std::string expected = run_path("shear_twist_to_break.csv", "--dimension 3").out;
+  std::istringstream in(slurp(paths + "/shear_twist_to_break.csv"));
+  std::string line, permuted = "theta_z,us_y,eps,un,theta_x,us_x,theta_y\r\n";
+  std::getline(in, line);
+  while (std::getline(in, line)) {
+    std::vector<std::string> f;
+    std::istringstream fields(line);
+    for (std::string field; std::getline(fields, field, ',');) f.push_back(field);
+    REQUIRE(f.size() == 6);
+    permuted += f[5] + "," + f[2] + ",0," + f[0] + "," + f[3] + "," + f[1] + "," + f[4] + "\r\n";
+  }
+  CHECK(run("--dimension 3 -", &permuted).out == expected);
+}
+
+TEST_CASE("3D: bad options and paths exit 2 with one message naming what and where", "[contact_path][3d][bad-input]") {
+  const std::string twist = "'" + paths + "/twist_to_break.csv'", demo = "'" + paths + "/demo.csv'";
+  SECTION("the dimension, and options of the other dimension") {
+    expect_rejected(run("--dimension 4 " + twist), {"--dimension: '4' is not 2 or 3"});
+    expect_rejected(run("--dimension " + twist + " 3"), {"is not 2 or 3"});
+    expect_rejected(run(twist + " --dimension"), {"--dimension: missing value"});
+    expect_rejected(run("--dimension 3 --dimension 2 " + twist), {"--dimension: given twice"});
+    expect_rejected(run("--twisting bonded " + demo),
+                    {"--twisting: the 2D laws have no twisting slot (give --dimension 3)"});
+    expect_rejected(run("--bond_radius 1e-4 " + demo),
+                    {"--bond_radius: parameter 'bond_radius' is read by 3D parts only (give --dimension 3)"});
+    expect_rejected(run("--dimension 3 --width 4e-4 " + twist),
+                    {"--width: parameter 'width' is read by 2D parts only, and this is --dimension 3"});
+  }
+  SECTION("parts: unknown, 2D only, a twisting part without a tangential part") {
+    expect_rejected(run("--dimension 3 --twisting sideways " + twist),
+                    {"--twisting: 'sideways' is not one of none|plastic|bonded"});
+    expect_rejected(run("--dimension 3 --rolling nonlinear " + twist),
+                    {"--rolling: 'nonlinear' is a 2D part; the 3D parts are none|plastic|simplified"});
+    expect_rejected(run("--dimension 3 --tangential softening " + twist),
+                    {"--tangential: 'softening' is a 2D part; the 3D parts are none|coulomb|bonded"});
+    expect_rejected(run("--dimension 3 --normal hertz " + twist),
+                    {"--normal: 'hertz' is not one of linear|bonded|softening"});
+    expect_rejected(run("--dimension 3 --tangential none --twisting plastic " + twist),
+                    {"--twisting: 'plastic' needs a tangential part (K_t = K_s R^2 / 2), and --tangential is 'none'"});
+  }
+  SECTION("parameters: read by no chosen part, out of range, or a derived quantity that is not finite") {
+    expect_rejected(run("--dimension 3 --rolling none --twisting none --bond_radius 1e-4 " + twist),
+                    {"--bond_radius: parameter 'bond_radius' is not read by the law normal=bonded tangential=bonded "
+                     "rolling=none twisting=none damping=none (it is read by rolling=plastic|simplified, "
+                     "twisting=plastic|bonded)"});
+    expect_rejected(run("--dimension 3 --bond_radius 0 " + twist),
+                    {"--bond_radius: invalid parameter 'bond_radius' = 0: must be finite and > 0"});
+    expect_rejected(run("--dimension 3 --bond_radius 1e-200 " + twist),
+                    {"--bond_radius: invalid parameter 'bond_radius' = 1e-200", "R^2 / 4"});
+    expect_rejected(run("--dimension 3 --tangential coulomb --rolling plastic --twisting plastic --rtb 1 " + twist),
+                    {"--rtb: parameter 'rtb' is not read", "(it is read by tangential=bonded, twisting=bonded)"});
+  }
+  SECTION("a 3D column in a 2D path, a 2D column in a 3D path, a missing or overflowing 3D column") {
+    const std::string spatial = "un,us_x,us_y,theta_x,theta_y,theta_z\n0,0,0,0,0,0\n";
+    expect_rejected(run("-", &spatial), {"<stdin>: line 1, column 2: unknown column 'us_x' (expected un, us, theta, "
+                                         "eps; it is a column of a 3D path: give --dimension 3)"});
+    expect_rejected(run("--dimension 3 " + demo),
+                    {"demo.csv: line 1, column 2: unknown column 'us' (expected un, us_x, us_y, theta_x, theta_y, "
+                     "theta_z, eps; it is a column of a 2D path, and this is --dimension 3)"});
+    const std::string no_twist = "un,us_x,us_y,theta_x,theta_y\n0,0,0,0,0\n";
+    expect_rejected(run("--dimension 3 -", &no_twist),
+                    {"<stdin>: line 1: missing column 'theta_z' (the header needs un, us_x, us_y, theta_x, theta_y, "
+                     "theta_z; eps is optional)"});
+    const std::string empty;
+    expect_rejected(run("--dimension 3 -", &empty),
+                    {"<stdin>: empty input: expected a header line with un,us_x,us_y,theta_x,theta_y,theta_z[,eps]"});
+    const std::string huge = "theta_z,un,us_x,us_y,theta_x,theta_y\n1e308,0,0,0,0,0\n";
+    expect_rejected(run("--dimension 3 -", &huge),
+                    {"<stdin>: line 2, column 1 (theta_z): '1e308' makes the spring force K_t theta_z"});
+    const std::string bad = "un,us_x,us_y,theta_x,theta_y,theta_z\n0,0,0,0,x,0\n";
+    expect_rejected(run("--dimension 3 -", &bad), {"<stdin>: line 2, column 5 (theta_y): 'x' is not a number"});
+  }
+}
+
+TEST_CASE("3D: --help lists the 3D parts, twisting among them, and bond_radius", "[contact_path][3d]") {
+  const Result help = run("--help");
+  CHECK(help.status == 0);
+  CHECK_THAT(help.out, Contains("  --twisting    none|plastic|bonded\n"));
+  CHECK_THAT(help.out, Contains("  --bond_radius R_b     m       default 0.0002"));
+  CHECK_THAT(help.out, Contains("un,us_x,us_y,theta_x,theta_y,theta_z[,eps]"));
+}

@@ -1,7 +1,9 @@
-/// @brief Text helpers shared by the option parser and the CSV reader of contact_path (docs/contact_path.md).
+/// @brief Text helpers and the input error shared by the option parser and the CSV reader of contact_path
+/// (docs/contact_path.md).
 #pragma once
 
 #include <cstdio>
+#include <stdexcept>
 #include <string>
 
 #include "number.hpp"
@@ -35,6 +37,11 @@ inline std::string quote(const std::string& text, std::size_t limit = 80) {
   if (cut) return q + "...' (the first " + std::to_string(limit) + " of " + std::to_string(text.size()) + " bytes)";
   return q + "'";
 }
+
+/// A bad command line or a bad input file; main prints "contact_path: " + what() and exits 2.
+struct input_error : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
 
 using formats::parse_number;  // the numbers of options and CSV fields (examples/tools/formats/number.hpp)
 

@@ -1,7 +1,7 @@
 /// @brief The input of contact_path: a CSV displacement path, read and validated whole (docs/contact_path.md).
 #pragma once
 
-#include <array>
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
@@ -9,26 +9,54 @@
 #include <string>
 #include <vector>
 
-#include "options.hpp"
 #include "parse.hpp"
 
 namespace contact_path {
 
-/// One row of the path: the cumulative relative displacement since the bond was installed.
+/// One row of the path: the cumulative relative displacement since the bond was installed. A 2D path
+/// sets un, us, theta; a 3D one (normal fixed along z) un, us_x, us_y, theta_x, theta_y, theta_z.
 struct PathRow {
-  double un = 0;     ///< overlap, m (positive = compression)
-  double us = 0;     ///< tangential displacement, m
-  double theta = 0;  ///< relative rotation, rad
-  double eps = 0;    ///< the sample's axial strain, 1 (0 when the file has no eps column)
-  int line = 0;      ///< the input line it came from (1 = the header)
+  double un = 0;       ///< overlap, m (positive = compression)
+  double us = 0;       ///< tangential displacement, m
+  double theta = 0;    ///< relative rotation, rad
+  double us_x = 0;     ///< 3D: tangential displacement along x, m
+  double us_y = 0;     ///< 3D: tangential displacement along y, m
+  double theta_x = 0;  ///< 3D: bending rotation about x, rad
+  double theta_y = 0;  ///< 3D: bending rotation about y, rad
+  double theta_z = 0;  ///< 3D: twist about the normal z, rad
+  double eps = 0;      ///< the sample's axial strain, 1 (0 when the file has no eps column)
+  int line = 0;        ///< the input line it came from (1 = the header)
 };
 
 /// The springs' stiffnesses of the run, for refusing a row whose spring force would overflow.
 struct Stiffness {
   double kn = 0;  ///< K_n, N/m (Eq. 1)
   double ks = 0;  ///< K_s, N/m (Eq. 2)
-  double kr = 0;  ///< K_r = K_n B^2 / 12, N m/rad (Eq. 4)
+  double kr = 0;  ///< K_r, N m/rad: K_n B^2 / 12 (Eq. 4), in 3D K_n R^2 / 4
+  double kt = 0;  ///< 3D: K_t = K_s R^2 / 2, N m/rad
 };
+
+/// A column of a path, the row's field it fills and the spring it loads.
+struct Column {
+  const char* name;
+  double PathRow::*field;
+  double Stiffness::*stiffness;  ///< nullptr: no spring, and the column is optional (eps)
+  const char* spring;            ///< the spring's stiffness in messages: "K_n" (its force is "K_n un")
+};
+
+/// The columns of a 2D and of a 3D path, in the order the output repeats them.
+inline const std::vector<Column> planar_columns{{"un", &PathRow::un, &Stiffness::kn, "K_n"},
+                                                {"us", &PathRow::us, &Stiffness::ks, "K_s"},
+                                                {"theta", &PathRow::theta, &Stiffness::kr, "K_r"},
+                                                {"eps", &PathRow::eps, nullptr, nullptr}};
+inline const std::vector<Column> spatial_columns{{"un", &PathRow::un, &Stiffness::kn, "K_n"},
+                                                 {"us_x", &PathRow::us_x, &Stiffness::ks, "K_s"},
+                                                 {"us_y", &PathRow::us_y, &Stiffness::ks, "K_s"},
+                                                 {"theta_x", &PathRow::theta_x, &Stiffness::kr, "K_r"},
+                                                 {"theta_y", &PathRow::theta_y, &Stiffness::kr, "K_r"},
+                                                 {"theta_z", &PathRow::theta_z, &Stiffness::kt, "K_t"},
+                                                 {"eps", &PathRow::eps, nullptr, nullptr}};
+inline const std::vector<Column>& columns(int dimension) { return dimension == 3 ? spatial_columns : planar_columns; }
 
 namespace detail {
 
@@ -43,19 +71,31 @@ inline std::vector<std::string> split_fields(const std::string& line) {
   }
 }
 
-inline const std::array<const char*, 4> column_names{"un", "us", "theta", "eps"};
-inline const std::array<const char*, 3> spring_forces{"K_n un", "K_s us", "K_r theta"};
-inline double PathRow::*const column_fields[4] = {&PathRow::un, &PathRow::us, &PathRow::theta, &PathRow::eps};
+/// The names of `columns` (only the required ones if `required`), joined by `separator`.
+inline std::string joined(const std::vector<Column>& columns, const char* separator, bool required) {
+  std::string text;
+  for (const Column& c : columns)
+    if (!required || c.stiffness) text += (text.empty() ? "" : separator) + std::string(c.name);
+  return text;
+}
+
+inline const Column* find(const std::vector<Column>& columns, const std::string& name) {
+  for (const Column& c : columns)
+    if (name == c.name) return &c;
+  return nullptr;
+}
 
 }  // namespace detail
 
-/// Reads the whole path; throws input_error naming `source`, the line and the column at the
-/// first problem: an empty input, a header without un, us or theta (or with an unknown or
-/// repeated column), no data row, a short or long row, an empty, non-numeric or non-finite value, an
-/// increment (this row minus the previous one) or a spring force (K_n u_n, K_s u_s, K_r theta, and K
-/// times the increment, with `k`) that overflows, and a read error (a directory, an I/O error).
+/// Reads the whole path of a 2D or 3D contact (`dimension`, its columns columns(dimension)); throws
+/// input_error naming `source`, the line and the column at the first problem: an empty input, a header
+/// without a required column (or with an unknown or repeated column, a column of the other dimension
+/// said so), no data row, a short or long row, an empty, non-numeric or non-finite value, an increment
+/// (this row minus the previous one) or a spring force (K_n u_n, K_s u_s, K_r theta, and K times the
+/// increment, with `k`) that overflows, and a read error (a directory, an I/O error).
 /// Blank lines are skipped; a UTF-8 byte-order mark and CRLF line ends are accepted.
-inline std::vector<PathRow> read_path(std::istream& in, const std::string& source, const Stiffness& k) {
+inline std::vector<PathRow> read_path(std::istream& in, const std::string& source, const Stiffness& k,
+                                      int dimension = 2) {
   std::string line;
   int line_number = 0;
   const auto next_line = [&] {
@@ -70,25 +110,31 @@ inline std::vector<PathRow> read_path(std::istream& in, const std::string& sourc
   const auto where = [&](std::size_t column) {
     return source + ": line " + std::to_string(line_number) + ", column " + std::to_string(column + 1);
   };
+  const std::vector<Column>& known = columns(dimension);
 
-  if (!next_line()) throw input_error(source + ": empty input: expected a header line with un,us,theta[,eps]");
+  if (!next_line())
+    throw input_error(source + ": empty input: expected a header line with " + detail::joined(known, ",", true) +
+                      "[,eps]");
   const std::vector<std::string> header = detail::split_fields(line);
-  std::vector<int> field_of_column;  // index into detail::column_fields, per CSV column
-  std::array<bool, 4> seen{};
+  std::vector<const Column*> column_of;  // per CSV column
   for (std::size_t c = 0; c < header.size(); ++c) {
-    int f = 0;
-    while (f < 4 && header[c] != detail::column_names[f]) ++f;
-    if (f == 4) throw input_error(where(c) + ": unknown column " + quote(header[c]) + " (expected un, us, theta, eps)");
-    if (seen[f]) throw input_error(where(c) + ": column " + quote(header[c]) + " appears twice");
-    seen[f] = true;
-    field_of_column.push_back(f);
+    const Column* column = detail::find(known, header[c]);
+    if (!column) {
+      const char* other = !detail::find(columns(dimension == 2 ? 3 : 2), header[c]) ? ""
+                          : dimension == 2 ? "; it is a column of a 3D path: give --dimension 3"
+                                           : "; it is a column of a 2D path, and this is --dimension 3";
+      throw input_error(where(c) + ": unknown column " + quote(header[c]) + " (expected " +
+                        detail::joined(known, ", ", false) + other + ")");
+    }
+    if (std::find(column_of.begin(), column_of.end(), column) != column_of.end())
+      throw input_error(where(c) + ": column " + quote(header[c]) + " appears twice");
+    column_of.push_back(column);
   }
-  for (int f = 0; f < 3; ++f)
-    if (!seen[f])
-      throw input_error(source + ": line " + std::to_string(line_number) + ": missing column '" +
-                        detail::column_names[f] + "' (the header needs un, us, theta; eps is optional)");
+  for (const Column& c : known)
+    if (c.stiffness && std::find(column_of.begin(), column_of.end(), &c) == column_of.end())
+      throw input_error(source + ": line " + std::to_string(line_number) + ": missing column '" + c.name +
+                        "' (the header needs " + detail::joined(known, ", ", true) + "; eps is optional)");
 
-  const std::array<double, 3> stiffness{k.kn, k.ks, k.kr};
   std::vector<PathRow> rows;
   PathRow previous;  // the contact starts at zero displacement
   while (next_line()) {
@@ -106,16 +152,16 @@ inline std::vector<PathRow> read_path(std::istream& in, const std::string& sourc
       if (fields[c].empty()) throw input_error(at + ": empty value");
       if (!parse_number(fields[c], value)) throw input_error(at + ": " + quote(fields[c]) + " is not a number");
       if (!std::isfinite(value)) throw input_error(at + ": " + quote(fields[c]) + " is not finite");
-      const int f = field_of_column[c];
-      row.*detail::column_fields[f] = value;
-      if (f == 3) continue;  // eps: no spring
-      const double step = value - previous.*detail::column_fields[f];
+      const Column& column = *column_of[c];
+      row.*column.field = value;
+      if (!column.stiffness) continue;  // eps: no spring
+      const double step = value - previous.*column.field;
       if (!std::isfinite(step))
         throw input_error(at + ": " + quote(fields[c]) + " minus the previous row's value overflows");
-      const double fk = stiffness[std::size_t(f)];
+      const double fk = k.*column.stiffness;
       if (!std::isfinite(fk * value) || !std::isfinite(fk * step))
-        throw input_error(at + ": " + quote(fields[c]) + " makes the spring force " +
-                          detail::spring_forces[std::size_t(f)] + " (or its increment) overflow");
+        throw input_error(at + ": " + quote(fields[c]) + " makes the spring force " + column.spring + " " +
+                          column.name + " (or its increment) overflow");
     }
     row.line = line_number;
     rows.push_back(row);

@@ -6,11 +6,20 @@ Each row is the cumulative relative displacement since the bond was installed. W
   tension break   u_n < -R_nb / K_n                         = -1.679e-5 m
   shear break     u_s >  R_tb / K_s                         =  1.613e-5 m
   rolling break   theta > 2 (sqrt(3) R_nb + F_n) / (K_n B)  =  0.1954 rad at F_n = 6200 N (Eq. 11)
+The 3D paths (contact_path --dimension 3; the normal along z) have the columns un, us_x, us_y (shear),
+theta_x, theta_y (bending) and theta_z (twist). With R = 2e-4 m, K_r = K_n R^2 / 4 = 6.2 N m/rad and
+K_t = K_s R^2 / 2 = 12.4 N m/rad (docs/laws/spatial.md), at F_n = 6200 N:
+  rolling break   |theta_b| > (sqrt(2) R_nb + F_n) / (K_n R)        = 0.1687 rad
+  twisting break  |theta_z| > R_tb R / (sqrt(2) K_t)                 = 0.1140 rad
+  edge shear      K_s |u_s| + sqrt(2) K_t |theta_z| / R > R_tb
 """
 import pathlib
 
 HERE = pathlib.Path(__file__).resolve().parent
 COMPRESSION = 1e-5  # m: F_n = 6200 N, Coulomb limit mu F_n = 1860 N, rolling limit F_n B / 6 = 0.413 N m
+
+
+SPATIAL = ["un", "us_x", "us_y", "theta_x", "theta_y", "theta_z"]
 
 
 def write(name, header, rows):
@@ -57,3 +66,24 @@ write("eq12_strain_sweep.csv", ["un", "us", "theta", "eps"],
 # sliding at the Coulomb limit and plastic rolling at F_n B / 6.
 write("demo.csv", ["un", "us", "theta"],
       [(COMPRESSION * min(1.0, k / 20), 4e-7 * k, 0.002 * k) for k in range(1, 81)])
+
+# 3D, the rolling break about an oblique axis (0.6, 0.8): compress, bend to 0.24 rad past the break at
+# 0.1687 rad, bend back to 0; then plastic rolling at F_n R / 4 = 0.31 N m along the axis.
+bend = ramp(0.0, 0.24, 12) + ramp(0.24, 0.0, 12)
+write("bend_oblique_to_break.csv", SPATIAL,
+      [(un, 0.0, 0.0, 0.0, 0.0, 0.0) for un in ramp(0.0, COMPRESSION, 5)] +
+      [(COMPRESSION, 0.0, 0.0, 0.6 * b, 0.8 * b, 0.0) for b in bend])
+
+# 3D, the twisting break under compression: twist to 0.16 rad past the break at 0.114 rad, twist back
+# to 0; then plastic twisting at (2/3) mu F_n R = 0.248 N m.
+twist = ramp(0.0, 0.16, 16) + ramp(0.16, 0.0, 16)
+write("twist_to_break.csv", SPATIAL,
+      [(un, 0.0, 0.0, 0.0, 0.0, 0.0) for un in ramp(0.0, COMPRESSION, 5)] +
+      [(COMPRESSION, 0.0, 0.0, 0.0, 0.0, t) for t in twist])
+
+# 3D, the edge shear criterion: shear along (0.8, 0.6) by 5e-7 m and twist by 0.003 rad per row together.
+# The shares K_s |u_s| = 310 N and sqrt(2) K_t |theta_z| / R = 263 N per row break the bonded law at row
+# 18 of them in shear (the larger share); the shear share alone breaks at row 33, the twisting share alone at 39.
+write("shear_twist_to_break.csv", SPATIAL,
+      [(un, 0.0, 0.0, 0.0, 0.0, 0.0) for un in ramp(0.0, COMPRESSION, 5)] +
+      [(COMPRESSION, 4e-7 * k, 3e-7 * k, 0.0, 0.0, 0.003 * k) for k in range(1, 41)])
