@@ -125,7 +125,7 @@ template <template <class> class... P>
 struct Parts {};
 using Normals = Parts<LinearNormal, BondedNormal>;
 using Tangentials = Parts<NoTangential, CoulombTangential, BondedTangential>;
-using Rollings = Parts<NoRolling, PlasticRolling, SimplifiedRolling>;
+using Rollings = Parts<NoRolling, PlasticRolling, SimplifiedRolling, NonlinearRolling>;
 using Twistings = Parts<NoTwisting, PlasticTwisting, BondedTwisting>;
 using Dampings = Parts<NoDamping, ViscousDamping, ViscousMomentDamping>;
 
@@ -166,7 +166,7 @@ struct Compose<T, Parts<N...>> {
 };
 template <class T>
 using AllCompositions = typename Compose<T, Normals>::type;
-static_assert(std::tuple_size_v<AllCompositions<double>> == 2 * (1 * 3 + 2 * 3 * 3) * 3);
+static_assert(std::tuple_size_v<AllCompositions<double>> == 2 * (1 * 4 + 2 * 4 * 3) * 3);
 
 /// A random unit vector normal to `n`.
 template <class T>

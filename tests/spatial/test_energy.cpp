@@ -31,7 +31,7 @@ void random_walk(Contact& c, std::mt19937_64& rng, int segments, int steps) {
 }  // namespace
 
 TEMPLATE_LIST_TEST_CASE(
-    "Spatial energy identity: work = stored energy + ledger to rounding on random paths without a "
+    "Spatial energy identity: work + exchange = stored energy + ledger to rounding on random paths without a "
     "break",
     "[spatial][energy][random]", spatial_test::AllCompositions<double>) {
   Parameters<double> p;
@@ -42,7 +42,8 @@ TEMPLATE_LIST_TEST_CASE(
   std::mt19937_64 rng(11);
   random_walk(c, rng, 20, 25);
   CHECK(TestType::failure(c.state) == spatial::Failure::none);
-  CHECK_THAT(c.work - c.law.stored_energy(c.state) - c.ledger.total(), WithinAbs(0.0, 1e-9 * c.gross_work));
+  CHECK_THAT(c.work + c.ledger.exchange - c.law.stored_energy(c.state) - c.ledger.total(),
+             WithinAbs(0.0, 1e-9 * c.gross_work));
 }
 
 TEMPLATE_LIST_TEST_CASE("Spatial energy identity: within the step's bound on random paths with breaks",
@@ -53,5 +54,6 @@ TEMPLATE_LIST_TEST_CASE("Spatial energy identity: within the step's bound on ran
   random_walk(c, rng, 20, 400);
   // A break releases the trial's energy, which the trapezoid rule of the work misses by half a step's load
   // increment times the step: at most a few 1e-3 of one segment's work over 400 steps.
-  CHECK_THAT(c.work - c.law.stored_energy(c.state) - c.ledger.total(), WithinAbs(0.0, 1e-4 * c.gross_work));
+  CHECK_THAT(c.work + c.ledger.exchange - c.law.stored_energy(c.state) - c.ledger.total(),
+             WithinAbs(0.0, 1e-4 * c.gross_work));
 }
