@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
+#include "microcontact/softening.hpp"
 #include "spatial_test_support.hpp"
 
 using namespace microcontact;
@@ -91,4 +92,26 @@ TEST_CASE(
   c.move_to({overlap, 0.6 * rtb / ks * e, zero, 0.65 * rtb * radius / std::sqrt(2.0) / kt});
   CHECK(c.last.broke == spatial::Failure::twisting);
   CHECK_THAT(c.last.fs.norm(), WithinRel(mu * kn * overlap, 1e-14));
+}
+
+TEST_CASE(
+    "Spatial bond: the planar SofteningNormal in the 3D normal slot, pulled apart, dissipates exactly G_f^n as "
+    "tension damage and then carries no tension",
+    "[spatial][bond][softening]") {
+  using Law = spatial::ContactLaw<double, SofteningNormal, spatial::BondedTangential, spatial::SimplifiedRolling,
+                                  spatial::BondedTwisting>;
+  const double gf = 0.8;
+  Parameters<double> p;
+  p.set(parameters::gf_n, gf);
+  spatial_test::DrivenContact<Law> c(p);
+  c.normal = Eigen::Vector3d(1, 2, 2) / 3;
+  const double rnb = c.step.rnb, w0 = rnb / kn, wf = 2 * gf / rnb;
+  // Steps of about w_0 / 100: the trapezoid follows the bilinear envelope but for the steps across its two
+  // kinks, K_n h^2 / 8 each, 3e-6 of G_f.
+  c.move_linearly({-1.2 * wf, zero, zero, 0}, int(1.2 * wf / (w0 / 100)));
+  CHECK(Law::failure(c.state) == spatial::Failure::tension);
+  CHECK(c.law.normal_force(c.state) == 0.0);
+  CHECK_THAT(bond_energy(c.ledger, spatial::Failure::tension), WithinRel(gf, 1e-5));
+  CHECK_THAT(c.work, WithinRel(c.law.stored_energy(c.state) + c.ledger.total(), 1e-12));
+  CHECK(c.ledger.exchange == 0.0);
 }
