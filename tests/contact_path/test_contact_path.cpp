@@ -509,17 +509,19 @@ TEST_CASE("contact_path: a directory or an unreadable file is named with the cau
   expect_rejected(run("--rolling \"$(printf 'a\\rb')\" '" + paths + "/demo.csv'"), {"--rolling: 'a\\x0db'"});
 }
 
-TEST_CASE("contact_path: the sed example of docs/contact_path.md shows the lines it names", "[contact_path][docs]") {
+namespace {
+
+/// The lines of the tool's output that the doc's example `$ contact_path OPTIONS PATHS/NAME | sed -n 'A,Bp'` shows.
+void check_sed_example(const std::string& options, const std::string& name) {
   std::istringstream doc(slurp(CONTACT_PATH_DOC));
-  const std::string command =
-      "$ contact_path --rnb eq12/printed examples/apps/contact_path/paths/eq12_strain_sweep.csv | sed -n '";
+  const std::string command = "$ contact_path " + options + " examples/apps/contact_path/paths/" + name + " | sed -n '";
   std::string line;
   while (std::getline(doc, line) && line.rfind(command, 0) != 0) {
   }
   REQUIRE(line.rfind(command, 0) == 0);
   int first = 0, last = 0;
   REQUIRE(std::sscanf(line.c_str() + command.size(), "%d,%dp'", &first, &last) == 2);
-  std::istringstream out(run_path("eq12_strain_sweep.csv", "--rnb eq12/printed").out);
+  std::istringstream out(run_path(name, options).out);
   std::vector<std::string> output;
   for (std::string row; std::getline(out, row);) output.push_back(row);
   REQUIRE(last <= int(output.size()));
@@ -527,6 +529,13 @@ TEST_CASE("contact_path: the sed example of docs/contact_path.md shows the lines
     REQUIRE(std::getline(doc, line));
     CHECK(line == output[std::size_t(k - 1)]);
   }
+}
+
+}  // namespace
+
+TEST_CASE("contact_path: the sed examples of docs/contact_path.md show the lines they name", "[contact_path][docs]") {
+  check_sed_example("--rnb eq12/printed", "eq12_strain_sweep.csv");
+  check_sed_example("--dimension 3", "twist_to_break.csv");
 }
 
 TEST_CASE("contact_path: --help prints the usage and exits 0 and an unwritable stdout exits 1", "[contact_path]") {
@@ -826,7 +835,7 @@ TEST_CASE("3D: bad options and paths exit 2 with one message naming what and whe
 TEST_CASE("3D: --help lists the 3D parts, twisting among them, and bond_radius", "[contact_path][3d]") {
   const Result help = run("--help");
   CHECK(help.status == 0);
-  CHECK_THAT(help.out, Contains("  --twisting    none|plastic|bonded\n"));
-  CHECK_THAT(help.out, Contains("  --bond_radius R_b     m       default 0.0002"));
-  CHECK_THAT(help.out, Contains("un,us_x,us_y,theta_x,theta_y,theta_z[,eps]"));
+  for (const char* line : {"  --twisting    none|plastic|bonded\n", "  --bond_radius R_b     m       default 0.0002",
+                           "un,us_x,us_y,theta_x,theta_y,theta_z[,eps]"})
+    CHECK_THAT(help.out, Contains(line));
 }
