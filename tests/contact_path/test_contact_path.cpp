@@ -558,6 +558,7 @@ namespace {
 constexpr double radius = 2e-4;                   // bond_radius's default
 constexpr double kr3 = kn * radius * radius / 4;  // K_r = K_n R^2 / 4
 constexpr double kt = ks * radius * radius / 2;   // K_t = K_s R^2 / 2
+constexpr double residual = 1e-4;                 // residual's default
 const double sqrt2 = std::sqrt(2.0);
 const std::vector<std::string> spatial_paths{"bend_oblique_to_break.csv", "shear_twist_to_break.csv",
                                              "twist_to_break.csv"};
@@ -615,7 +616,7 @@ TEST_CASE(
     "[contact_path][3d][golden]") {
   const std::string path = GENERATE_REF(from_range(spatial_paths));
   const auto laws = golden_laws(path);
-  CHECK(laws.size() == 63);  // 3 normal x (2 tangential x 3 rolling x 3 twisting + 3 rolling without twisting)
+  CHECK(laws.size() == 84);  // 3 normal x (2 tangential x 4 rolling x 3 twisting + 4 rolling without twisting)
   for (const auto& [law, t] : laws) {
     INFO(path << " " << law);
     std::istringstream names(law);
@@ -629,13 +630,21 @@ TEST_CASE(
          rolling == "none" ? 0 : kr3,
          [](double fn) { return fn * radius / 4; }},
         {{"theta_z"}, {"m_z"}, twisting == "none" ? 0 : kt, [](double fn) { return 2.0 / 3 * mu * fn * radius; }}};
-    const bool bonded_part[] = {tangential == "bonded", rolling == "simplified", twisting == "bonded"};
+    const bool nonlinear = rolling == "nonlinear";
+    const bool bonded_part[] = {tangential == "bonded", rolling == "simplified" || nonlinear, twisting == "bonded"};
+    // The 3D Eq. 9 while bonded: the envelope at the largest bending theta_max, secant below it.
+    const auto secant = [&](double theta_max, double fn, double strength) {
+      const double theta0 = (strength + fn) / (kn * radius), m0 = (strength + fn) * radius / 4, m0r = fn * radius / 4;
+      return theta_max <= theta0 ? kr3 : ((m0 - m0r) * std::pow(theta0 / theta_max, 3) + m0r) / theta_max;
+    };
     const bool has_bond = normal != "linear" || bonded_part[0] || bonded_part[1] || bonded_part[2];
     // The break the docs give, from the elastic loads of the path: tension, the edge shear (named by its
-    // larger share), rolling (the 3D Eq. 11).
+    // larger share), rolling (the 3D Eq. 11, or Eq. 9's residual share).
     std::size_t b = t.size();
     std::string mode = "none";
+    double theta_max = 0;
     for (std::size_t i = 0; i < t.size() && b == t.size(); ++i) {
+      theta_max = std::max(theta_max, norm(t, springs[1].path, i));
       const double fn = kn * t["un"][i], fs = ks * norm(t, springs[0].path, i), mb = kr3 * norm(t, springs[1].path, i);
       const double shear = bonded_part[0] ? fs : 0,
                    twist = bonded_part[2] ? sqrt2 * kt * std::abs(t["theta_z"][i]) / radius : 0;
@@ -643,15 +652,18 @@ TEST_CASE(
         mode = "tension";
       } else if (shear + twist > rtb) {
         mode = shear >= twist ? "shear" : "twisting";
-      } else if (bonded_part[1] && mb > (sqrt2 * rnb + fn) * radius / 4) {
+      } else if (nonlinear ? theta_max * std::cbrt(residual) > (t["rnb"][i] + fn) / (kn * radius)
+                           : bonded_part[1] && mb > (sqrt2 * t["rnb"][i] + fn) * radius / 4) {
         mode = "rolling";
       }
       if (mode != "none") b = i;
     }
     CHECK((has_bond || b == t.size()));
     double bound = 0;
+    theta_max = 0;
     for (std::size_t i = 0; i < t.size(); ++i) {
       INFO("row " << i + 2);
+      theta_max = std::max(theta_max, norm(t, springs[1].path, i));
       CHECK(t["bonded"][i] == (has_bond && i < b ? 1 : 0));
       CHECK(t.failure[i] == (i < b ? "none" : mode));
       const double fn = kn * t["un"][i];
@@ -664,7 +676,8 @@ TEST_CASE(
           const double q = t[spring.path[c]][i], dq = q - (i ? t[spring.path[c]][i - 1] : 0);
           const double f = t[spring.load[c]][i], before = i ? t[spring.load[c]][i - 1] : 0;
           if (intact) {
-            CHECK_THAT(f, WithinRel(spring.k * q, printed) || WithinAbs(0, 1e-12));
+            const double k = s == 1 && nonlinear ? secant(theta_max, fn, t["rnb"][i]) : spring.k;
+            CHECK_THAT(f, WithinRel(k * q, printed) || WithinAbs(0, 1e-12));
           } else if (i != b && load < limit * (1 - 1e-9)) {  // inside its limit: the step was elastic
             CHECK_THAT(f, WithinAbs(before + spring.k * dq, 1e-9 * std::max(limit, 1.0)));
           }
@@ -789,8 +802,8 @@ TEST_CASE("3D: bad options and paths exit 2 with one message naming what and whe
   SECTION("parts: unknown, 2D only, a twisting part without a tangential part") {
     expect_rejected(run("--dimension 3 --twisting sideways " + twist),
                     {"--twisting: 'sideways' is not one of none|plastic|bonded"});
-    expect_rejected(run("--dimension 3 --rolling nonlinear " + twist),
-                    {"--rolling: 'nonlinear' is a 2D part; the 3D parts are none|plastic|simplified"});
+    expect_rejected(run("--dimension 3 --rolling softening " + twist),
+                    {"--rolling: 'softening' is a 2D part; the 3D parts are none|plastic|simplified|nonlinear"});
     expect_rejected(run("--dimension 3 --tangential softening " + twist),
                     {"--tangential: 'softening' is a 2D part; the 3D parts are none|coulomb|bonded"});
     expect_rejected(run("--dimension 3 --normal hertz " + twist),
@@ -801,7 +814,7 @@ TEST_CASE("3D: bad options and paths exit 2 with one message naming what and whe
   SECTION("parameters: read by no chosen part, out of range, or a derived quantity that is not finite") {
     expect_rejected(run("--dimension 3 --rolling none --twisting none --bond_radius 1e-4 " + twist),
                     {"--bond_radius: parameter 'bond_radius' is not read by the law normal=bonded tangential=bonded "
-                     "rolling=none twisting=none damping=none (it is read by rolling=plastic|simplified, "
+                     "rolling=none twisting=none damping=none (it is read by rolling=plastic|simplified|nonlinear, "
                      "twisting=plastic|bonded)"});
     expect_rejected(run("--dimension 3 --bond_radius 0 " + twist),
                     {"--bond_radius: invalid parameter 'bond_radius' = 0: must be finite and > 0"});

@@ -24,7 +24,8 @@ namespace sp = microcontact::spatial;
 /// The 3D parts offered per slot (the library lists the planar parts only); the 3D normal slot takes the
 /// planar normal parts.
 using SpatialTangentialParts = mc::PartList<sp::NoTangential, sp::CoulombTangential, sp::BondedTangential>;
-using SpatialRollingParts = mc::PartList<sp::NoRolling, sp::PlasticRolling, sp::SimplifiedRolling>;
+using SpatialRollingParts =
+    mc::PartList<sp::NoRolling, sp::PlasticRolling, sp::SimplifiedRolling, sp::NonlinearRolling>;
 using SpatialTwistingParts = mc::PartList<sp::NoTwisting, sp::PlasticTwisting, sp::BondedTwisting>;
 /// The twisting parts a 3D law with the tangential part `Tangential` takes: K_t = K_s R^2 / 2 needs a K_s.
 template <class Tangential>
@@ -134,23 +135,20 @@ inline std::string usage() {
 }
 
 /// The one policy of every host (microcontact::require_read), over the slots of the dimension of `o`: a
-/// parameter the chosen parts do not read is refused, naming the law and the parts that would read it.
-/// Throws std::invalid_argument.
+/// parameter the chosen parts do not read is refused, naming the law and the offered parts that would read
+/// it (no dashpots are offered). Throws std::invalid_argument.
 inline void require_read(const mc::ParameterDeclaration& d, const Options& o) {
   mc::ParameterList reads;
   std::string law, readers;
-  const auto add = [&](const char* slot, const std::string& part, mc::ParameterList read, const std::string& by) {
-    reads = reads | read;
-    law += (law.empty() ? "" : " ") + std::string(slot) + "=" + part;
-    if (!by.empty()) readers += (readers.empty() ? "" : ", ") + std::string(slot) + "=" + by;
-  };
-  for (const SlotOption& slot : slot_options(o.dimension))
-    add(slot.option + 2, o.parts.*slot.name, slot.reads(o.parts.*slot.name), slot.readers(d));
-  // No dashpots; a 3D dashpot reads the planar one's parameters.
-  add("damping", o.parts.damping, mc::DampingParts::reads(o.parts.damping), mc::DampingParts::readers(d));
+  for (const SlotOption& slot : slot_options(o.dimension)) {
+    const std::string &part = o.parts.*slot.name, by = slot.readers(d), name = slot.option + 2;
+    reads = reads | slot.reads(part);
+    law += name + "=" + part + " ";
+    if (!by.empty()) readers += (readers.empty() ? "" : ", ") + name + "=" + by;
+  }
   if (reads.contains(d)) return;
   throw std::invalid_argument(std::string("parameter '") + d.name + "' is not read by the law " + law +
-                              " (it is read by " + readers + ")");
+                              "damping=" + o.parts.damping + " (it is read by " + readers + ")");
 }
 
 inline Options parse_options(int argc, char** argv) {

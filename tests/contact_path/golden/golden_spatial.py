@@ -8,7 +8,8 @@ why in the commit.
   golden_spatial.py write CONTACT_PATH PATHS DIR   write DIR/<path>.csv
 A file holds contact_path's output for each composition in turn, a first column `law` added
 (normal/tangential/rolling/twisting on a composition's first row, empty on the others). Numbers must agree to
-1e-8 of the larger magnitude (the tool prints 10 significant digits), the other fields exactly."""
+1e-8 of the larger magnitude (the tool prints 10 significant digits) or by 1e-15 (the rounding of a zero), the
+other fields exactly."""
 import itertools
 import pathlib
 import re
@@ -16,6 +17,7 @@ import subprocess
 import sys
 
 TOLERANCE = 1e-8
+FLOOR = 1e-15  # rounding left where a result is zero (an exchange of 7e-18 J), far below any value of the paths
 SLOTS = ("normal", "tangential", "rolling", "twisting")
 
 
@@ -49,7 +51,7 @@ def same(stored, now):
         a, b = float(stored), float(now)
     except ValueError:
         return False
-    return abs(a - b) <= TOLERANCE * max(abs(a), abs(b))
+    return abs(a - b) <= TOLERANCE * max(abs(a), abs(b)) + FLOOR
 
 
 def main():
