@@ -44,6 +44,34 @@ if(MICROCONTACT_SANITIZE)
   target_link_options(microcontact_strict INTERFACE -fsanitize=address,undefined)
 endif()
 
+# A host that compiles one loop or run per composition of the offered parts (the LAMMPS pair style, the biaxial test)
+# splits them into MICROCONTACT_LAW_UNITS translation units, which build in parallel: microcontact_law_units(NAME
+# SOURCE) makes an INTERFACE target NAME whose consumers compile SOURCE once per unit, with MICROCONTACT_LAW_UNIT the
+# unit (0 to units - 1) and MICROCONTACT_LAW_UNITS the count; each consumer compiles them with its own definitions (a
+# user's parts). SOURCE instantiates the compositions of its unit (microcontact/compositions.hpp).
+# One unit per core by default (at most 8): each unit parses the headers again (about 12 s of g++ for the LAMMPS
+# host), so more units than cores cost time without adding parallelism.
+cmake_host_system_information(RESULT microcontact_cores QUERY NUMBER_OF_LOGICAL_CORES)
+if(microcontact_cores GREATER 8)
+  set(microcontact_cores 8)
+elseif(NOT microcontact_cores GREATER 0)
+  set(microcontact_cores 1)
+endif()
+set(MICROCONTACT_LAW_UNITS ${microcontact_cores} CACHE STRING "translation units a host's compositions are compiled in")
+if(NOT MICROCONTACT_LAW_UNITS MATCHES "^[1-9][0-9]*$")
+  message(FATAL_ERROR "MICROCONTACT_LAW_UNITS=${MICROCONTACT_LAW_UNITS}: a whole number >= 1")
+endif()
+function(microcontact_law_units name source)
+  add_library(${name} INTERFACE)
+  math(EXPR last "${MICROCONTACT_LAW_UNITS} - 1")
+  foreach(unit RANGE ${last})
+    set(unit_source ${CMAKE_CURRENT_BINARY_DIR}/${name}_${unit}.cpp)
+    file(CONFIGURE OUTPUT ${unit_source} CONTENT "#define MICROCONTACT_LAW_UNIT ${unit}\n#include \"${source}\"\n")
+    target_sources(${name} INTERFACE ${unit_source})
+  endforeach()
+  target_compile_definitions(${name} INTERFACE MICROCONTACT_LAW_UNITS=${MICROCONTACT_LAW_UNITS})
+endfunction()
+
 # The reference integrator dem2d (examples/hosts/dem2d) is one target, `dem2d`: the examples, the
 # integrator and stability tests, the benchmarks and the LAMMPS host (its damping's declaration) use it, so it is
 # there when any of them is.

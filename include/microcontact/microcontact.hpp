@@ -5,6 +5,7 @@
 #include "microcontact/bond_strength.hpp"
 #include "microcontact/check.hpp"
 #include "microcontact/contact_law.hpp"
+#include "microcontact/compositions.hpp"
 #include "microcontact/coupling.hpp"
 #include "microcontact/damping.hpp"
 #include "microcontact/error.hpp"

@@ -165,7 +165,8 @@ if(TARGET biaxial)
   target_include_directories(biaxial_user_bond PRIVATE ${PROJECT_SOURCE_DIR}/examples/tools/plot)
   target_compile_definitions(biaxial_user_bond PRIVATE
                              MICROCONTACT_USER_PARTS="${CMAKE_CURRENT_SOURCE_DIR}/user_bond/user_parts.hpp")
-  target_link_libraries(biaxial_user_bond PRIVATE dem2d formats microcontact::microcontact microcontact_strict)
+  target_link_libraries(biaxial_user_bond PRIVATE biaxial_law_units dem2d formats microcontact::microcontact
+                                                  microcontact_strict)
   add_test(NAME biaxial.user_bond.run
            COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/check_user_bond.py $<TARGET_FILE:biaxial_user_bond>
                    ${CMAKE_CURRENT_BINARY_DIR}/user_bond_run)

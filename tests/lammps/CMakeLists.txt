@@ -140,8 +140,8 @@ add_executable(lmp_microcontact_user_part ${driver_sources})
 target_include_directories(lmp_microcontact_user_part SYSTEM PRIVATE ${driver_includes})
 target_compile_definitions(lmp_microcontact_user_part PRIVATE
                            MICROCONTACT_USER_PARTS="${PROJECT_SOURCE_DIR}/tests/laws/user_part/user_parts.hpp")
-target_link_libraries(lmp_microcontact_user_part PRIVATE dem2d microcontact::microcontact microcontact_strict
-                                                         LAMMPS::lammps)
+target_link_libraries(lmp_microcontact_user_part PRIVATE dem2d lammps_law_units microcontact::microcontact
+                                                         microcontact_strict LAMMPS::lammps)
 add_dependencies(lammps_tests lmp_microcontact_user_part)
 foreach(case "hertz;pair_style microcontact normal hertz tangential coulomb rolling none kh 2e11;Loop time of"
         "hertz_linear;pair_style microcontact normal linear kh 2e11;parameter 'kh' is not read by the law normal=linear .*[(]it is read by normal=hertz[)]")

@@ -22,12 +22,17 @@ if(NOT lammps_fmt)
   endif()
 endif()
 
+# The pair style's loops, one per composition of the offered parts, in parallel units (law_unit.cpp): every target
+# that links lammps_law_units compiles them with its own definitions (a user's parts: tests/lammps).
+microcontact_law_units(lammps_law_units ${CMAKE_CURRENT_SOURCE_DIR}/law_unit.cpp)
+
 # The styles (styles.h), in the driver and, where LAMMPS has the PLUGIN package, in a plugin.
 set(styles pair_microcontact.cpp fix_microcontact_history.cpp compute_microcontact.cpp fix_microcontact_wall.cpp
            fix_microcontact_damping.cpp)
 add_executable(lmp_microcontact lmp_microcontact.cpp ${styles})
 target_include_directories(lmp_microcontact SYSTEM PRIVATE ${lammps_fmt})
-target_link_libraries(lmp_microcontact PRIVATE dem2d microcontact::microcontact microcontact_strict LAMMPS::lammps)
+target_link_libraries(lmp_microcontact PRIVATE dem2d lammps_law_units microcontact::microcontact microcontact_strict
+                                               LAMMPS::lammps)
 # The driver's sources and headers, for a driver built with a user's parts (tests/lammps).
 list(TRANSFORM styles PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/ OUTPUT_VARIABLE driver_sources)
 set_property(GLOBAL PROPERTY microcontact_lmp_sources ${CMAKE_CURRENT_SOURCE_DIR}/lmp_microcontact.cpp ${driver_sources})
@@ -48,7 +53,8 @@ if(lammps_plugin_header)
   add_library(microcontactplugin MODULE microcontact_plugin.cpp ${styles})
   set_target_properties(microcontactplugin PROPERTIES PREFIX "")
   target_include_directories(microcontactplugin SYSTEM PRIVATE ${lammps_fmt} ${lammps_plugin_header})
-  target_link_libraries(microcontactplugin PRIVATE dem2d microcontact::microcontact microcontact_strict LAMMPS::lammps)
+  target_link_libraries(microcontactplugin PRIVATE dem2d lammps_law_units microcontact::microcontact microcontact_strict
+                                                   LAMMPS::lammps)
   message(STATUS "examples/hosts/lammps: the plugin microcontactplugin.so (lammpsplugin.h in ${lammps_plugin_header})")
 else()
   message(STATUS "examples/hosts/lammps: no lammpsplugin.h in ${lammps_includes} (LAMMPS without its PLUGIN package): "

@@ -6,6 +6,7 @@
 #include <cstring>
 #include <memory>
 #include <string>
+#include <utility>
 
 #include "account.h"
 #include "fix_microcontact_history.h"
@@ -272,22 +273,35 @@ class LawLoop final : public Loop {
   Law law_;
 };
 
+/// The compositions the pair style offers: every part of each slot, the user's included (part_list.hpp).
+using OfferedLaws = Compositions<NormalParts, TangentialParts, RollingParts, DampingParts>;
+
+#ifndef MICROCONTACT_LAW_UNITS
+#error "MICROCONTACT_LAW_UNITS: the number of translation units law_unit.cpp is compiled in (CMakeLists.txt)"
+#endif
+/// The loops are compiled in MICROCONTACT_LAW_UNITS translation units (law_unit.cpp), in parallel: one unit holding
+/// all of them took minutes.
+inline constexpr std::size_t law_units = MICROCONTACT_LAW_UNITS;
+
+/// The loop of composition `number`, one of unit `Unit`'s (law_unit.cpp instantiates it).
+template <std::size_t Unit>
+std::unique_ptr<Loop> make_unit_loop(std::size_t number, const Parameters<double>& p);
+
+namespace detail {
+template <std::size_t... Unit>
+std::unique_ptr<Loop> make_loop_in_unit(std::size_t number, const Parameters<double>& p, std::index_sequence<Unit...>) {
+  using Make = std::unique_ptr<Loop> (*)(std::size_t, const Parameters<double>&);
+  constexpr Make units[] = {&make_unit_loop<Unit>...};
+  return units[number % law_units](number, p);
+}
+}  // namespace detail
+
 /// The loop of the composition named slot by slot; throws std::invalid_argument for an unknown name.
 inline std::unique_ptr<Loop> make_loop(const std::string& normal, const std::string& tangential,
                                        const std::string& rolling, const std::string& damping,
                                        const Parameters<double>& p) {
-  using Result = std::unique_ptr<Loop>;
-  return NormalParts::visit(normal, [&](auto n) {
-    return TangentialParts::visit(tangential, [&](auto t) {
-      return RollingParts::visit(rolling, [&](auto r) {
-        return DampingParts::visit(damping, [&](auto d) -> Result {
-          using Law = ContactLaw<double, decltype(n)::template part, decltype(t)::template part,
-                                 decltype(r)::template part, decltype(d)::template part>;
-          return std::make_unique<LawLoop<Law>>(p);
-        });
-      });
-    });
-  });
+  return detail::make_loop_in_unit(OfferedLaws::index({normal, tangential, rolling, damping}), p,
+                                   std::make_index_sequence<law_units>{});
 }
 
 }  // namespace microcontact::lammps
