@@ -3,9 +3,11 @@
 /// header includes part_list_base.hpp, never this one, so a program may include it and the library in either order.
 #pragma once
 
+#include <initializer_list>
 #include <stdexcept>
 #include <string>
 #include <type_traits>
+#include <utility>
 
 #include "microcontact/damping.hpp"
 #include "microcontact/normal.hpp"
@@ -80,20 +82,29 @@ inline ParameterList reads(const PartNames& parts) {
          RollingParts::reads(parts.rolling) | DampingParts::reads(parts.damping);
 }
 
+namespace detail {
+/// Throws the refusal of a parameter `d` the law `law` does not read, naming the parts of each slot that read it:
+/// `readers` holds, slot by slot, the slot's name and its readers' names ("" for none).
+inline void refuse_unread(const ParameterDeclaration& d, const std::string& law,
+                          std::initializer_list<std::pair<const char*, std::string>> readers) {
+  std::string text;
+  for (const auto& [slot, names] : readers)
+    if (!names.empty()) text += (text.empty() ? "" : ", ") + std::string(slot) + "=" + names;
+  throw std::invalid_argument(
+      std::string("parameter '") + d.name + "' is not read by the law " + law +
+      (text.empty() ? " (no offered part of its slots reads it)" : " (it is read by " + text + ")"));
+}
+}  // namespace detail
+
 /// The one policy of every host for a parameter the chosen parts do not read: it is refused, not ignored.
 /// Throws std::invalid_argument naming the parameter, the law, and the parts that would read it.
 inline void require_read(const ParameterDeclaration& d, const PartNames& parts) {
   if (reads(parts).contains(d)) return;
-  std::string readers;
-  const auto add = [&](const char* slot, const std::string& names) {
-    if (!names.empty()) readers += (readers.empty() ? "" : ", ") + std::string(slot) + "=" + names;
-  };
-  add("normal", NormalParts::readers(d));
-  add("tangential", TangentialParts::readers(d));
-  add("rolling", RollingParts::readers(d));
-  add("damping", DampingParts::readers(d));
-  throw std::invalid_argument(std::string("parameter '") + d.name + "' is not read by the law " + parts.law() +
-                              " (it is read by " + readers + ")");
+  detail::refuse_unread(d, parts.law(),
+                        {{"normal", NormalParts::readers(d)},
+                         {"tangential", TangentialParts::readers(d)},
+                         {"rolling", RollingParts::readers(d)},
+                         {"damping", DampingParts::readers(d)}});
 }
 
 }  // namespace microcontact

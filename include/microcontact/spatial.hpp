@@ -13,6 +13,8 @@
 #include "microcontact/spatial/kinematics.hpp"
 #include "microcontact/spatial/ledger.hpp"
 #include "microcontact/spatial/part_contract.hpp"
+#include "microcontact/spatial/part_list.hpp"
+#include "microcontact/spatial/part_list_base.hpp"
 #include "microcontact/spatial/rolling.hpp"
 #include "microcontact/spatial/tangential.hpp"
 #include "microcontact/spatial/time_step.hpp"

@@ -15,6 +15,7 @@ add_executable(microcontact_law_tests
   test_kinematics.cpp
   test_time_step.cpp
   test_parts.cpp
+  test_compositions.cpp
   test_parameters.cpp
   test_properties.cpp
 )

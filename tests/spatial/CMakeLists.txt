@@ -13,6 +13,7 @@ add_executable(microcontact_spatial_tests
   test_time_step.cpp
   test_damping.cpp
   test_rolling_nonlinear.cpp
+  test_part_list.cpp
 )
 target_link_libraries(microcontact_spatial_tests PRIVATE microcontact::microcontact microcontact_strict Catch2::Catch2WithMain)
 catch_discover_tests(microcontact_spatial_tests PROPERTIES FAIL_REGULAR_EXPRESSION "No tests ran")

@@ -160,9 +160,9 @@ template <class F>
 auto with_law(const Options& o, F&& f) {
   if (o.dimension == 3)
     return NormalParts::visit(o.parts.normal, [&](auto normal) {
-      return contact_path::SpatialTangentialParts::visit(o.parts.tangential, [&](auto tangential) {
+      return microcontact::spatial::TangentialParts::visit(o.parts.tangential, [&](auto tangential) {
         using TwistingParts = contact_path::TwistingPartsWith<typename decltype(tangential)::template part<double>>;
-        return contact_path::SpatialRollingParts::visit(o.parts.rolling, [&](auto rolling) {
+        return microcontact::spatial::RollingParts::visit(o.parts.rolling, [&](auto rolling) {
           return TwistingParts::visit(o.parts.twisting, [&](auto twisting) {
             using Law =
                 spatial::ContactLaw<double, decltype(normal)::template part, decltype(tangential)::template part,

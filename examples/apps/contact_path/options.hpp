@@ -21,15 +21,9 @@ namespace contact_path {
 namespace mc = microcontact;
 namespace sp = microcontact::spatial;
 
-/// The 3D parts offered per slot (the library lists the planar parts only); the 3D normal slot takes the
-/// planar normal parts.
-using SpatialTangentialParts = mc::PartList<sp::NoTangential, sp::CoulombTangential, sp::BondedTangential>;
-using SpatialRollingParts =
-    mc::PartList<sp::NoRolling, sp::PlasticRolling, sp::SimplifiedRolling, sp::NonlinearRolling>;
-using SpatialTwistingParts = mc::PartList<sp::NoTwisting, sp::PlasticTwisting, sp::BondedTwisting>;
 /// The twisting parts a 3D law with the tangential part `Tangential` takes: K_t = K_s R^2 / 2 needs a K_s.
 template <class Tangential>
-using TwistingPartsWith = std::conditional_t<Tangential::present, SpatialTwistingParts, mc::PartList<sp::NoTwisting>>;
+using TwistingPartsWith = std::conditional_t<Tangential::present, sp::TwistingParts, mc::PartList<sp::NoTwisting>>;
 
 /// The parts chosen, by slot: the planar slots, and in 3D the twisting slot.
 struct PartChoice : mc::PartNames {
@@ -78,9 +72,9 @@ inline const std::vector<SlotOption> planar_slots{
     slot_of<mc::RollingParts>("--rolling", &mc::PartNames::rolling)};
 inline const std::vector<SlotOption> spatial_slots{
     slot_of<mc::NormalParts>("--normal", &mc::PartNames::normal),
-    slot_of<SpatialTangentialParts>("--tangential", &mc::PartNames::tangential),
-    slot_of<SpatialRollingParts>("--rolling", &mc::PartNames::rolling),
-    slot_of<SpatialTwistingParts>("--twisting", &PartChoice::twisting)};
+    slot_of<sp::TangentialParts>("--tangential", &mc::PartNames::tangential),
+    slot_of<sp::RollingParts>("--rolling", &mc::PartNames::rolling),
+    slot_of<sp::TwistingParts>("--twisting", &PartChoice::twisting)};
 inline const std::vector<SlotOption>& slot_options(int dimension) {
   return dimension == 3 ? spatial_slots : planar_slots;
 }

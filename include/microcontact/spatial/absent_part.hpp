@@ -9,9 +9,10 @@
 
 namespace microcontact::spatial {
 
-/// The three 3D slots besides the normal one. An AbsentPart names the one it fills, so that NoTangential,
-/// NoRolling and NoTwisting are distinct types and a law's State may derive from all of their empty States.
-enum class Slot { tangential, rolling, twisting };
+/// The 3D slots besides the normal one (which takes the planar normal parts). An AbsentPart names the one it
+/// fills, so that NoTangential, NoRolling and NoTwisting are distinct types and a law's State may derive from all
+/// of their empty States.
+enum class Slot { tangential, rolling, twisting, damping };
 
 /// A part that is not there; `Value` is Vector3<T> (tangential, rolling) or T (twisting).
 template <class T, class Value, Slot S>
