@@ -13,17 +13,20 @@ T positive_part(T x) noexcept {
   return T(0.5) * (x + std::abs(x));
 }
 
-/// Return-map of an incremental spring: `trial` = old + stiffness * increment is
-/// clamped to [-limit, limit]. Returns the new force and adds to `dissipated` the
-/// work of the plastic increment at the step's average force, <F> (F_trial - F_new) / k,
-/// as in An et al. (2018) Eqs. 15-16. It is never negative: a single increment that
-/// reverses the force past zero and also slips is counted as zero.
+}  // namespace microcontact::detail
+
+namespace microcontact {
+
+/// Return-map of an incremental spring, for the bundled parts and a user's own (docs/laws/parts.md): `trial` = old +
+/// stiffness * increment is clamped to [-limit, limit]. Returns the new force and adds to `dissipated` the work of the
+/// plastic increment at the step's average force, <F> (F_trial - F_new) / k, as in An et al. (2018) Eqs. 15-16. It is
+/// never negative: a single increment that reverses the force past zero and also slips is counted as zero.
 template <class T>
 T elastic_plastic(T old, T trial, T limit, T inverse_stiffness, T& dissipated) noexcept {
   const T clamped = std::clamp(trial, -limit, limit);
   const T plastic = (trial - clamped) * inverse_stiffness;
-  dissipated = positive_part(T(0.5) * (old + clamped) * plastic);
+  dissipated = detail::positive_part(T(0.5) * (old + clamped) * plastic);
   return clamped;
 }
 
-}  // namespace microcontact::detail
+}  // namespace microcontact

@@ -61,7 +61,7 @@ class PlasticRolling {
   T limit(const Coupling<T>& c) const noexcept { return sixth_width_ * c.fn_compressive; }
   /// The roller's return map.
   T return_map(const State& s, T trial, const Coupling<T>& c, T& dissipated) const noexcept {
-    return detail::elastic_plastic(s.m, trial, limit(c), compliance(c), dissipated);
+    return elastic_plastic(s.m, trial, limit(c), compliance(c), dissipated);
   }
   static constexpr bool breaks(const State&, T, const Coupling<T>&) noexcept { return false; }
   static void store(State& s, T m) noexcept { s.m = m; }

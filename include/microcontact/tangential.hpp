@@ -52,7 +52,7 @@ class CoulombTangential {
   T limit(const Coupling<T>& c) const noexcept { return mu_ * c.fn_compressive; }
   /// The slider's return map.
   T return_map(const State& s, T trial, const Coupling<T>& c, T& dissipated) const noexcept {
-    return detail::elastic_plastic(s.fs, trial, limit(c), inverse_ks_, dissipated);
+    return elastic_plastic(s.fs, trial, limit(c), inverse_ks_, dissipated);
   }
   static constexpr bool breaks(const State&, T, const Coupling<T>&) noexcept { return false; }
   static void store(State& s, T fs) noexcept { s.fs = fs; }

@@ -4,11 +4,11 @@
 #include "microcontact/elastic_plastic.hpp"
 #include "microcontact/spatial/vector.hpp"
 
-namespace microcontact::spatial::detail {
+namespace microcontact::spatial {
 
 /// Return map of a vector spring: a trial longer than `limit` is scaled back onto the circle of radius
 /// `limit` (the direction kept). Adds the work of the plastic increment at the step's average force,
-/// <F> . (F_trial - F_new) / k, as the planar detail::elastic_plastic (never negative).
+/// <F> . (F_trial - F_new) / k, as the planar elastic_plastic (never negative); for the bundled parts and a user's own.
 template <class T>
 Vector3<T> elastic_plastic(const Vector3<T>& old, const Vector3<T>& trial, T limit, T inverse_stiffness,
                            T& dissipated) noexcept {
@@ -22,4 +22,4 @@ Vector3<T> elastic_plastic(const Vector3<T>& old, const Vector3<T>& trial, T lim
   return clamped;
 }
 
-}  // namespace microcontact::spatial::detail
+}  // namespace microcontact::spatial

@@ -46,7 +46,7 @@ class PlasticRolling {
   /// M_r* = max(F_n, 0) R / 4, reached at the rotation F_n / (K_n R).
   T limit(const Coupling<T>& c) const noexcept { return quarter_radius_ * c.fn_compressive; }
   Vector3<T> return_map(const State& s, const Vector3<T>& trial, const Coupling<T>& c, T& dissipated) const noexcept {
-    return detail::elastic_plastic(s.m.vector(), trial, limit(c), compliance(c), dissipated);
+    return elastic_plastic(s.m.vector(), trial, limit(c), compliance(c), dissipated);
   }
   static constexpr bool breaks(const State&, const Vector3<T>&, const Coupling<T>&) noexcept { return false; }
   static void store(State& s, const Vector3<T>& m) noexcept { s.m = Stored3<T>::of(m); }

@@ -45,7 +45,7 @@ class CoulombTangential {
   /// The Coulomb limit mu max(F_n, 0) of the normal spring force of this step.
   T limit(const Coupling<T>& c) const noexcept { return mu_ * c.fn_compressive; }
   Vector3<T> return_map(const State& s, const Vector3<T>& trial, const Coupling<T>& c, T& dissipated) const noexcept {
-    return detail::elastic_plastic(s.fs.vector(), trial, limit(c), inverse_ks_, dissipated);
+    return elastic_plastic(s.fs.vector(), trial, limit(c), inverse_ks_, dissipated);
   }
   static constexpr bool breaks(const State&, const Vector3<T>&, const Coupling<T>&) noexcept { return false; }
   static void store(State& s, const Vector3<T>& fs) noexcept { s.fs = Stored3<T>::of(fs); }

@@ -44,7 +44,7 @@ class PlasticTwisting {
   /// M_t* = (2/3) mu max(F_n, 0) R.
   T limit(const Coupling<T>& c) const noexcept { return friction_arm_ * c.fn_compressive; }
   T return_map(const State& s, T trial, const Coupling<T>& c, T& dissipated) const noexcept {
-    return microcontact::detail::elastic_plastic(s.mt, trial, limit(c), compliance(c), dissipated);
+    return microcontact::elastic_plastic(s.mt, trial, limit(c), compliance(c), dissipated);
   }
   static constexpr bool breaks(const State&, T, const Coupling<T>&) noexcept { return false; }
   static void store(State& s, T mt) noexcept { s.mt = mt; }
