@@ -8,8 +8,9 @@ add_executable(microcontact_stability_tests
   test_drift.cpp
   test_extremes.cpp
   test_softening.cpp
+  test_spatial.cpp
 )
-# The scenes under test are the two-disk host of examples/hosts/pair.
+# The scenes under test are the two-body host of examples/hosts/pair (disks and spheres).
 target_include_directories(microcontact_stability_tests PRIVATE ${PROJECT_SOURCE_DIR}/examples/hosts/pair)
 target_link_libraries(microcontact_stability_tests PRIVATE microcontact::microcontact dem2d microcontact_strict
                                                            Catch2::Catch2)

@@ -1,5 +1,6 @@
-// Two-disk head-on impacts against the closed forms of the linear spring-dashpot (docs/performance.md, Two-disk
-// impacts): e = exp(-pi zeta / sqrt(1 - zeta^2)), t_c = pi / (omega sqrt(1 - zeta^2)), omega = sqrt(K_n / m*).
+// Head-on impacts of two disks, and of two spheres or a sphere on a wall (docs/stability.md, 3D scenes), against the
+// closed forms of the linear spring-dashpot (docs/performance.md, Two-disk impacts):
+// e = exp(-pi zeta / sqrt(1 - zeta^2)), t_c = pi / (omega sqrt(1 - zeta^2)), omega = sqrt(K_n / m*).
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -17,7 +18,8 @@ struct Errors {
 };
 
 /// Largest relative errors over eight phases of the first contact within a step.
-Errors impact_errors(const Impact<double>& impact, double fraction) {
+template <class Scene>
+Errors impact_errors(const Scene& impact, double fraction) {
   Errors worst;
   for (int k = 0; k < 8; ++k) {
     const auto r = impact.run(fraction * impact.helper_step(), (k + 0.5) / 8.0);
@@ -27,7 +29,8 @@ Errors impact_errors(const Impact<double>& impact, double fraction) {
   return worst;
 }
 
-double omega_dt(const Impact<double>& impact, double fraction) {
+template <class Scene>
+double omega_dt(const Scene& impact, double fraction) {
   return fraction * impact.helper_step() * std::sqrt(impact.kn / impact.effective_mass());
 }
 
@@ -93,5 +96,43 @@ TEST_CASE("Impact: the reference integrator dem2d and the pair stepper run the s
     const double e = (world.particles().vx[1] - world.particles().vx[0]) / impact.speed;
     INFO("zeta = " << zeta);
     CHECK_THAT(e, Catch::Matchers::WithinRel(mine.restitution, 1e-9));
+  }
+}
+
+TEST_CASE("3D impact, undamped: two spheres and a sphere on a wall, e = 1 and t_c = pi sqrt(m*/K_n) to second order",
+          "[impact][spatial]") {
+  for (bool wall : {false, true}) {
+    Impact<double, stability::Spatial> impact;
+    impact.wall = wall;
+    for (double fraction : {0.02, 0.1, 0.2}) {
+      INFO("wall " << wall << ", dt / spatial::critical_time_step = " << fraction);
+      // The normal motion is the 2D one (m* = m / 2, or m on the wall): Verlet's O((omega dt)^2). The worst error
+      // over the phases of first contact is not monotone enough in dt for a measured order (the step count of the
+      // contact is an integer); the bounds at each step carry it.
+      const double h2 = std::pow(omega_dt(impact, fraction), 2);
+      const Errors e = impact_errors(impact, fraction);
+      CHECK(e.restitution <= h2 / 4.0);
+      CHECK(e.contact_time <= h2 / 4.0);
+    }
+  }
+}
+
+TEST_CASE("3D impact, damped without the no-tension clamp: e = exp(-pi zeta / sqrt(1 - zeta^2)), first order in dt",
+          "[impact][spatial]") {
+  for (bool wall : {false, true}) {
+    for (double zeta : {0.1, 0.3}) {
+      Impact<double, stability::Spatial> impact;
+      impact.wall = wall;
+      impact.zeta = zeta;
+      INFO("wall " << wall << ", zeta = " << zeta);
+      // As in 2D: the dashpot sees the mid-step velocity, a force error of relative size zeta omega dt; the
+      // factor 2 covers the phase of the first contact (no measured order, as above).
+      for (double fraction : {0.02, 0.1}) {
+        const double bound = 2.0 * zeta * omega_dt(impact, fraction);
+        const Errors e = impact_errors(impact, fraction);
+        CHECK(e.restitution <= bound);
+        CHECK(e.contact_time <= bound);
+      }
+    }
   }
 }

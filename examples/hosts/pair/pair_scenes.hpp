@@ -1,5 +1,5 @@
-/// @brief Two-disk scenes on the PairStepper: bonded pairs for the stable-step bisection and the long
-/// runs, and head-on impacts against their closed forms (docs/stability.md).
+/// @brief Scenes on the PairStepper: bonded disk pairs for the stable-step bisection and the long runs, and
+/// head-on impacts of disks or spheres against their closed forms (docs/stability.md).
 #pragma once
 
 #include <Eigen/Eigenvalues>
@@ -55,7 +55,7 @@ struct BondedPair {
     p.set(microcontact::parameters::rtb, rnb);
     return Law(p);
   }
-  T mass(T r) const noexcept { return density * T(3.14159265358979323846) * r * r; }
+  T mass(T r) const noexcept { return Planar<T>::mass(density, r); }
 
   /// The two disks with the initial velocities of the mode.
   void disks(Disk& a, Disk& b) const {
@@ -226,23 +226,43 @@ void measure_drift(Stepper s, const Checkpoints& at, Drift* out, long window = 1
   }
 }
 
-/// A head-on impact of two equal disks under the unbonded law with viscous damping (damping ratio
-/// zeta, no no-tension clamp so that the linear spring-dashpot closed forms hold):
-///   e = exp(-pi zeta / sqrt(1 - zeta^2)),  t_c = pi / (omega sqrt(1 - zeta^2)),  omega = sqrt(K_n / m*).
+/// The damped unbonded law of the impacts: linear normal, Coulomb, plastic rolling (and plastic twisting in 3D),
+/// viscous dashpots.
+template <class Dimension>
+struct DampedLaw;
 template <class T>
+struct DampedLaw<Planar<T>> {
+  using type = microcontact::ContactLaw<T, microcontact::LinearNormal, microcontact::CoulombTangential,
+                                        microcontact::PlasticRolling, microcontact::ViscousDamping>;
+};
+template <class T>
+struct DampedLaw<Spatial<T>> {
+  using type =
+      microcontact::spatial::ContactLaw<T, microcontact::LinearNormal, microcontact::spatial::CoulombTangential,
+                                        microcontact::spatial::PlasticRolling, microcontact::spatial::PlasticTwisting,
+                                        microcontact::spatial::ViscousDamping>;
+};
+
+/// A head-on impact of two equal disks (Planar) or spheres (Spatial), or of one against a wall at rest,
+/// under the unbonded law with viscous damping (damping ratio zeta, no no-tension clamp so that the linear
+/// spring-dashpot closed forms hold):
+///   e = exp(-pi zeta / sqrt(1 - zeta^2)),  t_c = pi / (omega sqrt(1 - zeta^2)),  omega = sqrt(K_n / m*),
+/// with m* = m / 2 for two bodies and m against the wall.
+template <class T, template <class> class Dim = Planar>
 struct Impact {
-  using Law = microcontact::ContactLaw<T, microcontact::LinearNormal, microcontact::CoulombTangential,
-                                       microcontact::PlasticRolling, microcontact::ViscousDamping>;
-  using Disk = microcontact::Disk<T>;
+  using Dimension = Dim<T>;
+  using Law = typename DampedLaw<Dimension>::type;
+  using Body = typename Dimension::Body;
 
-  T radius = T(5e-4);   ///< m
-  T density = T(2650);  ///< kg/m^3
+  T radius = T(5e-4);                                    ///< m
+  T density = T(2650);                                   ///< kg/m^3
   T kn = T(microcontact::parameters::kn.default_value);  ///< N/m (K_s the same)
-  T zeta = T(0);        ///< normal damping ratio
-  T speed = T(0.1);     ///< approach speed, m/s
+  T zeta = T(0);                                         ///< normal damping ratio
+  T speed = T(0.1);                                      ///< approach speed, m/s
+  bool wall = false;                                     ///< against a wall at rest instead of a second body
 
-  T mass() const noexcept { return density * T(3.14159265358979323846) * radius * radius; }
-  T effective_mass() const noexcept { return T(0.5) * mass(); }
+  T mass() const noexcept { return Dimension::mass(density, radius); }
+  T effective_mass() const noexcept { return wall ? mass() : T(0.5) * mass(); }
   Law law() const {
     microcontact::Parameters<T> p;
     p.set(microcontact::parameters::kn, kn);
@@ -252,16 +272,16 @@ struct Impact {
     return Law(p);
   }
   T helper_step() const {
-    const auto body = microcontact::Body<T>::disk(mass(), radius);
-    return microcontact::critical_time_step(body, body, law());
+    const auto body = Dimension::body(mass(), radius);
+    return Dimension::critical_time_step(body, wall ? microcontact::Body<T>::wall() : body, law());
   }
   double restitution() const {
     const double z = double(zeta);
-    return std::exp(-3.14159265358979323846 * z / std::sqrt(1.0 - z * z));
+    return std::exp(-pi * z / std::sqrt(1.0 - z * z));
   }
   double contact_time() const {
     const double z = double(zeta);
-    return 3.14159265358979323846 / (std::sqrt(double(kn) / double(effective_mass())) * std::sqrt(1.0 - z * z));
+    return pi / (std::sqrt(double(kn) / double(effective_mass())) * std::sqrt(1.0 - z * z));
   }
 
   struct Result {
@@ -272,15 +292,29 @@ struct Impact {
 
   /// One impact at step dt; the first contact falls `phase` (0..1) of a step after t = 0.
   Result run(T dt, double phase) const {
-    Disk a, b;
-    a.radius = b.radius = radius;
-    a.mass = b.mass = mass();
-    const T gap = T(phase) * speed * dt;  // closes at `speed` (each disk moves speed / 2)
-    a.position = {-radius - T(0.5) * gap, T(0)};
-    b.position = {radius + T(0.5) * gap, T(0)};
-    a.velocity = {T(0.5) * speed, T(0)};
-    b.velocity = {T(-0.5) * speed, T(0)};
-    PairStepper<Law, microcontact::NullLedger> s(law(), a, b, dt, T(0), false);
+    Body a;
+    a.radius = radius;
+    a.mass = mass();
+    const T gap = T(phase) * speed * dt;  // closes at `speed`
+    if (wall) {
+      typename Dimension::Wall w;  // at x = 0, facing -x
+      w.normal = -Dimension::Vector::UnitX();
+      a.position.x() = -radius - gap;
+      a.velocity.x() = speed;
+      return measure(PairStepper<Law, microcontact::NullLedger, typename Dimension::Wall>(law(), a, w, dt, T(0), false),
+                     dt);
+    }
+    Body b = a;  // each body moves at speed / 2
+    a.position.x() = -radius - T(0.5) * gap;
+    b.position.x() = radius + T(0.5) * gap;
+    a.velocity.x() = T(0.5) * speed;
+    b.velocity.x() = T(-0.5) * speed;
+    return measure(PairStepper<Law, microcontact::NullLedger>(law(), a, b, dt, T(0), false), dt);
+  }
+
+ private:
+  template <class Stepper>
+  Result measure(Stepper s, T dt) const {
     Result r;
     const double before = double(s.approach_velocity());
     double start = -1.0, previous = double(s.overlap());
