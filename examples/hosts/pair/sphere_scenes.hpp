@@ -48,8 +48,7 @@ struct SphereOnPlane {
     return s;
   }
   Stepper stepper(const Sphere& s, T dt, bool bonded) const {
-    return Stepper(law(), s, Plane{}, dt, T(params[microcontact::parameters::rnb]), bonded,
-                   Vector(T(0), T(0), -gravity));
+    return Stepper(law(), s, Plane{}, dt, params[microcontact::parameters::rnb], bonded, Vector(T(0), T(0), -gravity));
   }
 };
 
@@ -57,7 +56,7 @@ struct SphereOnPlane {
 /// M_r = F_n R_b / 4: (I + m a^2) domega/dt = -M_r, so the sphere stops after the rotation
 ///   theta = E_0 / M_r,  E_0 = 1/2 (m a^2 + I) omega_0^2  (the limit's work is the kinetic energy),
 /// the distance a theta, in the time (I + m a^2) omega_0 / M_r. Friction holds it: |F_s| <= 10/7 M_r / a,
-/// twice the mean m a domega/dt, below mu F_n while R_b / a < 2.1 mu.
+/// twice the mean m a domega/dt, below mu F_n while R_b / a < 2.8 mu.
 template <class T>
 struct RollingSphere : SphereOnPlane<T, mcs::RollingFrictionContact<T>> {
   T speed = T(0.01);  ///< m/s
