@@ -53,6 +53,27 @@ foreach(refusal
                    -var here ${CMAKE_CURRENT_SOURCE_DIR} -log none)
   set_tests_properties(lammps_refused_${name} PROPERTIES LABELS lammps PASS_REGULAR_EXPRESSION "${message}")
 endforeach()
+# pair_style microcontact in dimension 3 (the 3D laws on spheres) and 2: a keyword or part of the other dimension is
+# refused, as are the fixes of 2D only; the default 3D law runs. Name, case, dimension, what the message must say.
+foreach(refusal
+        "width_3d;width_3d;3;keyword width is of the 2D laws only, and this simulation is dimension 3"
+        "softening_3d;softening_3d;3;normal softening is not offered in dimension 3: give one of linear[|]bonded"
+        "twisting_2d;twisting_2d;2;keyword twisting is of the 3D laws only, and this simulation is dimension 2"
+        "bond_radius_2d;bond_radius_2d;2;keyword bond_radius is of the 3D laws only, and this simulation is dimension 2"
+        "unread_bond_radius_3d;unread_bond_radius_3d;3;parameter 'bond_radius' is not read by the law .*twisting=none"
+        "wall_3d;wall_3d;3;fix microcontact/wall is for 2D disks [(]dimension 2[)], not dimension 3: .*fix wall/gran"
+        "damping_3d;damping_3d;3;fix microcontact/damping is for 2D disks [(]dimension 2[)], not dimension 3: .*fix viscous"
+        "none_3d;default;3;Loop time of")
+  list(GET refusal 0 name)
+  list(GET refusal 1 case)
+  list(GET refusal 2 dimension)
+  list(GET refusal 3 message)
+  add_test(NAME lammps_refused_${name}
+           COMMAND ${lmp} -in ${CMAKE_CURRENT_SOURCE_DIR}/in.refused.lmp -var case
+                   ${CMAKE_CURRENT_SOURCE_DIR}/refused/${case}.lmp -var dimension ${dimension}
+                   -var here ${CMAKE_CURRENT_SOURCE_DIR} -log none)
+  set_tests_properties(lammps_refused_${name} PROPERTIES LABELS lammps PASS_REGULAR_EXPRESSION "${message}")
+endforeach()
 # minimize with fire runs (the refusal of cg is not of every min_style).
 add_test(NAME lammps_refused_min_fire
          COMMAND ${lmp} -in ${CMAKE_CURRENT_SOURCE_DIR}/in.refused.lmp -var case
@@ -96,6 +117,12 @@ set_tests_properties(lammps_dashpot_order PROPERTIES LABELS lammps)
 # A bonded pair pulled out of the neighbour list's range breaks in tension, its energy booked.
 add_test(NAME lammps_stretch COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/stretch.sh ${lmp} ${CMAKE_CURRENT_BINARY_DIR}/stretch)
 set_tests_properties(lammps_stretch PROPERTIES LABELS lammps)
+
+# Dimension 3: a bonded pair of spheres pulled apart, bent and twisted breaks at the strengths of
+# docs/laws/spatial.md, its energy budget closing (bonded_pair_3d.sh).
+add_test(NAME lammps_bonded_pair_3d
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bonded_pair_3d.sh ${lmp} ${CMAKE_CURRENT_BINARY_DIR}/bonded_pair_3d)
+set_tests_properties(lammps_bonded_pair_3d PROPERTIES LABELS lammps)
 
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_dependencies(lammps_tests lammps_packing)

@@ -4,8 +4,10 @@
 
 #include <array>
 #include <cstddef>
+#include <vector>
 
 #include "microcontact/ledger.hpp"
+#include "microcontact/spatial/ledger.hpp"
 
 namespace microcontact::lammps {
 
@@ -18,22 +20,25 @@ struct StateLaw {
   virtual void mirror(double* state) const = 0;
 };
 
-/// Each contact is booked on the process that owns its atom of lower ID.
+/// Each contact is booked on the process that owns its atom of lower ID. The 3D ledger holds the planar one's
+/// tallies and modes (same indices) and adds twisting and its mode; a 2D law leaves those zero.
 struct Account {
-  EnergyLedger<double> ledger;
-  std::array<double, failure_mode_count> broken{};
+  spatial::EnergyLedger<double> ledger;
+  std::array<double, spatial::failure_mode_count> broken{};
 
-  /// As a flat list for MPI sums and restart files: slip, rolling, damping, exchange, bond[], broken[].
-  static constexpr std::size_t size = 4 + 2 * failure_mode_count;
-  std::array<double, size> values() const noexcept {
-    std::array<double, size> v{ledger.slip, ledger.rolling, ledger.damping, ledger.exchange};
-    for (std::size_t m = 0; m < failure_mode_count; ++m) {
-      v[4 + m] = ledger.bond[m];
-      v[4 + failure_mode_count + m] = broken[m];
-    }
+  /// As a flat list for MPI sums and restart files: slip, rolling, damping, exchange, bond[], broken[] of the
+  /// planar modes, then in 3D twisting, bond[twisting], broken[twisting].
+  static constexpr std::size_t size(int dimension) noexcept {
+    return 4 + 2 * failure_mode_count + (dimension == 3 ? 3 : 0);
+  }
+  std::vector<double> values(int dimension) const {
+    std::vector<double> v{ledger.slip, ledger.rolling, ledger.damping, ledger.exchange};
+    for (std::size_t m = 0; m < failure_mode_count; ++m) v.push_back(ledger.bond[m]);
+    for (std::size_t m = 0; m < failure_mode_count; ++m) v.push_back(broken[m]);
+    if (dimension == 3) v.insert(v.end(), {ledger.twisting, ledger.bond[twisting], broken[twisting]});
     return v;
   }
-  static Account from(const double* v) noexcept {
+  static Account from(const double* v, int dimension) noexcept {
     Account a;
     a.ledger.slip = v[0];
     a.ledger.rolling = v[1];
@@ -43,8 +48,16 @@ struct Account {
       a.ledger.bond[m] = v[4 + m];
       a.broken[m] = v[4 + failure_mode_count + m];
     }
+    if (dimension == 3) {
+      a.ledger.twisting = v[4 + 2 * failure_mode_count];
+      a.ledger.bond[twisting] = v[5 + 2 * failure_mode_count];
+      a.broken[twisting] = v[6 + 2 * failure_mode_count];
+    }
     return a;
   }
+
+ private:
+  static constexpr std::size_t twisting = std::size_t(spatial::Failure::twisting);
 };
 
 }  // namespace microcontact::lammps

@@ -2,6 +2,7 @@
 
 #include <string>
 
+#include "domain.h"
 #include "error.h"
 #include "force.h"
 #include "pair_microcontact.h"
@@ -16,9 +17,9 @@ ComputeMicrocontact::ComputeMicrocontact(LAMMPS* lmp, int narg, char** arg) : Co
                           "contact (the energies are booked per contact, not per atom); give compute ID all " +
                           "microcontact");
   vector_flag = 1;
-  size_vector = PairMicrocontact::account_size;
+  size_vector = PairMicrocontact::account_size(domain->dimension);
   extvector = 1;
-  vector = new double[PairMicrocontact::account_size]();
+  vector = new double[size_vector]();
 }
 
 ComputeMicrocontact::~ComputeMicrocontact() { delete[] vector; }

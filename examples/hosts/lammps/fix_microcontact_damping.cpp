@@ -35,7 +35,10 @@ int FixMicrocontactDamping::setmask() { return FixConst::POST_FORCE; }
 void FixMicrocontactDamping::init() {
   if (!atom->radius_flag || !atom->rmass_flag || !atom->omega_flag || !atom->torque_flag)
     error->all(FLERR, "fix microcontact/damping requires atom_style sphere");
-  if (domain->dimension != 2) error->all(FLERR, "fix microcontact/damping is for 2D disks (dimension 2)");
+  if (domain->dimension != 2)
+    error->all(FLERR,
+               "fix microcontact/damping is for 2D disks (dimension 2), not dimension 3: for spheres give "
+               "LAMMPS's fix viscous (or the contact dashpots, pair_style microcontact damping viscous)");
   const int me = modify->find_fix(id);
   for (int k = me + 1; k < modify->nfix; ++k)
     if ((modify->fmask[k] & FixConst::POST_FORCE) && std::strcmp(modify->fix[k]->style, "enforce2d") != 0)

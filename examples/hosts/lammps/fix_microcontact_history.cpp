@@ -12,6 +12,7 @@
 
 #include "atom.h"
 #include "comm.h"
+#include "domain.h"
 #include "error.h"
 #include "neigh_list.h"
 
@@ -408,17 +409,18 @@ void FixMicrocontactHistory::unpack_restart(int nlocal, int nth) {
   unpack(nlocal, record + 1);
 }
 
-// The record: the magic word, the state's words, the length of the law's name, the account of all processes, the
-// name. Read back, process 0 carries the account.
+// The record: the magic word, the state's words, the length of the law's name, the account of all processes (its
+// size that of the dimension), the name. Read back, process 0 carries the account.
 void FixMicrocontactHistory::write_restart(FILE* fp) {
   using microcontact::lammps::Account;
-  const auto mine = account.values();
-  std::vector<double> record(4 + Account::size + (law_.size() + sizeof(double) - 1) / sizeof(double), 0.0);
+  const auto mine = account.values(domain->dimension);
+  const std::size_t size = Account::size(domain->dimension);
+  std::vector<double> record(4 + size + (law_.size() + sizeof(double) - 1) / sizeof(double), 0.0);
   record[0] = restart_magic;
   record[1] = words_;
   record[2] = double(law_.size());
-  MPI_Allreduce(mine.data(), &record[4], int(Account::size), MPI_DOUBLE, MPI_SUM, world);
-  std::memcpy(&record[4 + Account::size], law_.data(), law_.size());
+  MPI_Allreduce(mine.data(), &record[4], int(size), MPI_DOUBLE, MPI_SUM, world);
+  std::memcpy(&record[4 + size], law_.data(), law_.size());
   if (comm->me == 0) {
     const int bytes = int(record.size() * sizeof(double));
     std::fwrite(&bytes, sizeof bytes, 1, fp);
@@ -435,16 +437,17 @@ void FixMicrocontactHistory::restart(char* buf) {
                "fix microcontact/history: the restart file's contact histories name no law (written by an earlier "
                "version): they cannot be checked against this pair style; write the restart file again");
   const int words = int(head[1]);
-  const std::string law(buf + (4 + Account::size) * sizeof(double), std::size_t(head[2]));
+  const std::size_t size = Account::size(domain->dimension);
+  const std::string law(buf + (4 + size) * sizeof(double), std::size_t(head[2]));
   if (words != words_ || (!law_.empty() && law != law_))
     error->all(FLERR, "pair_style microcontact: the restart file holds the contact histories of the law '" + law +
                           "' (" + std::to_string(words) + " words a state), not of this pair style's '" + law_ + "' (" +
                           std::to_string(words_) + "): give pair_style microcontact the composition of " +
                           "the restart file");
   law_ = law;
-  double values[Account::size];
-  std::memcpy(values, buf + 4 * sizeof(double), sizeof values);
-  account = comm->me == 0 ? Account::from(values) : Account{};
+  std::vector<double> values(size);
+  std::memcpy(values.data(), buf + 4 * sizeof(double), size * sizeof(double));
+  account = comm->me == 0 ? Account::from(values.data(), domain->dimension) : Account{};
 }
 
 int FixMicrocontactHistory::size_restart(int i) {

@@ -94,7 +94,10 @@ int FixMicrocontactWall::setmask() { return FixConst::POST_INTEGRATE | FixConst:
 void FixMicrocontactWall::init() {
   if (!atom->radius_flag || !atom->rmass_flag || !atom->omega_flag || !atom->torque_flag)
     error->all(FLERR, "fix microcontact/wall requires atom_style sphere");
-  if (domain->dimension != 2) error->all(FLERR, "fix microcontact/wall is for 2D disks (dimension 2)");
+  if (domain->dimension != 2)
+    error->all(FLERR,
+               "fix microcontact/wall is for 2D disks (dimension 2), not dimension 3: for walls of spheres "
+               "give LAMMPS's fix wall/gran (or bonded wall spheres of pair_style microcontact)");
   if (std::string(update->unit_style) != "si")
     error->all(FLERR, std::string("fix microcontact/wall requires units si (its kn, positions, speeds and stresses "
                                   "are SI magnitudes), not units ") +

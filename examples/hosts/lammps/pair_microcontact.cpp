@@ -44,11 +44,39 @@ PairMicrocontact::~PairMicrocontact() {
   }
 }
 
+namespace {
+/// The keywords a law of one dimension reads and the other's does not.
+std::string dimension_only(const std::string& key, bool three) {
+  namespace mc = microcontact;
+  const bool in2 = mc::offered_parameters().find(key) != nullptr;
+  const bool in3 = key == "twisting" || mc::spatial::offered_parameters().find(key) != nullptr;
+  if (three && in2 && !in3)
+    return "keyword " + key + " is of the 2D laws only, and this simulation is dimension 3: leave it out (the 3D " +
+           "laws' contact disc is bond_radius) or give dimension 2";
+  if (!three && in3 && !in2)
+    return "keyword " + key + " is of the 3D laws only, and this simulation is dimension 2: leave it out or give " +
+           "dimension 3 (atom_style sphere)";
+  return "";
+}
+
+/// In 3D, a slot's part must be one of those the host compiles (law_loop.h, offered3d).
+template <class List>
+void require_3d_part(LAMMPS_NS::Error* error, const char* slot, const std::string& name) {
+  if (!List::names_a_part(name.c_str()))
+    error->all(FLERR, std::string("pair_style microcontact: ") + slot + " " + name +
+                          " is not offered in dimension 3: " + "give one of " + List::names() +
+                          " (the other parts of the 2D laws need dimension 2)");
+}
+}  // namespace
+
 void PairMicrocontact::settings(int narg, char** arg) {
   namespace mc = microcontact;
+  const bool three = domain->dimension == 3;
   mc::PartNames parts;
+  mc::spatial::PartNames parts3;
   mc::Parameters<double> p;
   std::vector<const mc::ParameterDeclaration*> given;
+  const mc::ParameterList offered = three ? mc::spatial::offered_parameters() : mc::offered_parameters();
   const auto number = [&](int k) { return utils::numeric(FLERR, arg[k], false, lmp); };
   install_bonds_ = false;
   rnb_ = mc::parameters::rnb.default_value;
@@ -58,15 +86,19 @@ void PairMicrocontact::settings(int narg, char** arg) {
     const std::string key = arg[k];
     if (k + 1 >= narg) error->all(FLERR, "pair_style microcontact: keyword " + key + " needs a value");
     const std::string value = arg[k + 1];
-    const mc::ParameterDeclaration* parameter = mc::offered_parameters().find(key);
+    const mc::ParameterDeclaration* parameter = offered.find(key);
+    const std::string refusal = dimension_only(key, three);
+    if (!refusal.empty()) error->all(FLERR, "pair_style microcontact: " + refusal);
     if (key == "normal") {
-      parts.normal = value;
+      parts.normal = parts3.normal = value;
     } else if (key == "tangential") {
-      parts.tangential = value;
+      parts.tangential = parts3.tangential = value;
     } else if (key == "rolling") {
-      parts.rolling = value;
+      parts.rolling = parts3.rolling = value;
+    } else if (key == "twisting") {
+      parts3.twisting = value;
     } else if (key == "damping") {
-      parts.damping = value;
+      parts.damping = parts3.damping = value;
     } else if (parameter && std::find(given.begin(), given.end(), parameter) != given.end()) {
       error->all(FLERR, "pair_style microcontact: keyword " + key + " is given twice");
     } else if (parameter && parameter->kind == mc::Kind::scene) {
@@ -107,9 +139,20 @@ void PairMicrocontact::settings(int narg, char** arg) {
   }
   // The one policy of every host (parameters.hpp, part_list.hpp): a keyword the chosen parts do not read
   // is refused, and a value outside its declared range is an error, never clamped.
+  if (three) {
+    namespace offered3d = mc::lammps::offered3d;
+    require_3d_part<offered3d::Normal>(error, "normal", parts3.normal);
+    require_3d_part<offered3d::Tangential>(error, "tangential", parts3.tangential);
+    require_3d_part<offered3d::Rolling>(error, "rolling", parts3.rolling);
+    require_3d_part<offered3d::Twisting>(error, "twisting", parts3.twisting);
+    require_3d_part<offered3d::Damping>(error, "damping", parts3.damping);
+  }
   try {
     for (const mc::ParameterDeclaration* d : given) {
-      mc::require_read(*d, parts);
+      if (three)
+        mc::spatial::require_read(*d, parts3);
+      else
+        mc::require_read(*d, parts);
       if (d->kind == mc::Kind::constant) mc::require(*d, p[*d]);
     }
     if (rnb_variable_.empty()) mc::require(mc::parameters::rnb, rnb_);
@@ -119,7 +162,8 @@ void PairMicrocontact::settings(int narg, char** arg) {
   if (!(cutoff_ >= 0.0)) error->all(FLERR, "pair_style microcontact: cutoff must be >= 0 m (0: a size-based list)");
   if (partners_ < 1) error->all(FLERR, "pair_style microcontact: partners must be at least 1");
   try {
-    loop_ = microcontact::lammps::make_loop(parts.normal, parts.tangential, parts.rolling, parts.damping, p);
+    loop_ = three ? mc::lammps::make_loop(parts3, p)
+                  : mc::lammps::make_loop(parts.normal, parts.tangential, parts.rolling, parts.damping, p);
   } catch (const std::exception& e) {
     error->all(FLERR, std::string("pair_style microcontact: ") + e.what());
   }
@@ -173,7 +217,10 @@ void PairMicrocontact::modify_params(int narg, char** arg) {
 void PairMicrocontact::init_style() {
   if (!atom->radius_flag || !atom->rmass_flag || !atom->omega_flag || !atom->torque_flag)
     error->all(FLERR, "pair_style microcontact requires atom_style sphere");
-  if (domain->dimension != 2) error->all(FLERR, "pair_style microcontact is for 2D disks (dimension 2)");
+  if (domain->dimension != loop_->dimension())
+    error->all(FLERR, "pair_style microcontact: its law is of dimension " + std::to_string(loop_->dimension()) +
+                          " (the dimension when pair_style was given), the simulation's " +
+                          std::to_string(domain->dimension) + ": give pair_style after the dimension command");
   if (force->newton_pair) error->all(FLERR, "pair_style microcontact requires newton pair off");
   if (!comm->ghost_velocity) error->all(FLERR, "pair_style microcontact requires comm_modify vel yes");
   // The line-search minimizers descend the energy, which this style does not give (0): they take their largest step.
@@ -248,10 +295,10 @@ void PairMicrocontact::init_style() {
   if (contact_reach_ <= 0.0) error->all(FLERR, "pair_style microcontact: no disk and no cutoff");
   // A pair listed through two periodic images would get one history twice (it is keyed by the partner's ID).
   const double listed = contact_reach_ + neighbor->skin;
-  for (int d = 0; d < 2; ++d)
+  for (int d = 0; d < domain->dimension; ++d)
     if (domain->periodicity[d] && domain->prd[d] < 2.0 * listed)
       error->all(FLERR, std::string("pair_style microcontact: the periodic box is ") + std::to_string(domain->prd[d]) +
-                            " m wide in " + "xy"[d] + ", narrower than twice the reach of a listed pair (2 x (" +
+                            " m wide in " + "xyz"[d] + ", narrower than twice the reach of a listed pair (2 x (" +
                             std::to_string(contact_reach_) + " + skin " + std::to_string(neighbor->skin) +
                             ") m): a pair would be seen through two images; widen the box");
   if (comm->me == 0)
@@ -311,8 +358,8 @@ void PairMicrocontact::compute(int eflag, int vflag) {
   struct Virial final : microcontact::lammps::Tally {
     PairMicrocontact* owner;
     int nlocal;
-    void pair(int a, int b, const microcontact::Vector2<double>& f, const microcontact::Vector2<double>& d) override {
-      owner->ev_tally_xyz(a, b, nlocal, 0, 0.0, 0.0, f.x(), f.y(), 0.0, d.x(), d.y(), 0.0);
+    void pair(int a, int b, const double (&f)[3], const double (&d)[3]) override {
+      owner->ev_tally_xyz(a, b, nlocal, 0, 0.0, 0.0, f[0], f[1], f[2], d[0], d[1], d[2]);
     }
   } virial;
   virial.owner = this;
@@ -322,27 +369,32 @@ void PairMicrocontact::compute(int eflag, int vflag) {
   install_bonds_ = false;
 }
 
-// stored, slip, rolling, damping, bond (tension, shear, rolling), exchange, broken (tension, shear, rolling), bonds
+// stored, slip, rolling, damping, bond (tension, shear, rolling), exchange, broken (tension, shear, rolling), bonds;
+// in 3D then twisting, bond (twisting), broken (twisting)
 void PairMicrocontact::account(double* out) {
   if (!list || !history_) error->all(FLERR, "compute microcontact: the pair style has not run yet");
   const microcontact::lammps::Census census = loop_->census(frame());
   const microcontact::lammps::Account& a = history_->account;
-  const microcontact::EnergyLedger<double>& l = a.ledger;
-  using microcontact::Failure;
+  const auto& l = a.ledger;
+  using microcontact::spatial::Failure;
   const auto mode = [](Failure f) { return std::size_t(f); };
-  const double mine[account_size] = {census.stored,
-                                     l.slip,
-                                     l.rolling,
-                                     l.damping,
-                                     l.bond[mode(Failure::tension)],
-                                     l.bond[mode(Failure::shear)],
-                                     l.bond[mode(Failure::rolling)],
-                                     l.exchange,
-                                     a.broken[mode(Failure::tension)],
-                                     a.broken[mode(Failure::shear)],
-                                     a.broken[mode(Failure::rolling)],
-                                     census.bonds};
-  MPI_Allreduce(mine, out, account_size, MPI_DOUBLE, MPI_SUM, world);
+  const double mine[] = {census.stored,
+                         l.slip,
+                         l.rolling,
+                         l.damping,
+                         l.bond[mode(Failure::tension)],
+                         l.bond[mode(Failure::shear)],
+                         l.bond[mode(Failure::rolling)],
+                         l.exchange,
+                         a.broken[mode(Failure::tension)],
+                         a.broken[mode(Failure::shear)],
+                         a.broken[mode(Failure::rolling)],
+                         census.bonds,
+                         l.twisting,
+                         l.bond[mode(Failure::twisting)],
+                         a.broken[mode(Failure::twisting)]};
+  static_assert(sizeof mine / sizeof(double) == account_size(3));
+  MPI_Allreduce(mine, out, account_size(domain->dimension), MPI_DOUBLE, MPI_SUM, world);
 }
 
 }  // namespace LAMMPS_NS

@@ -1,4 +1,5 @@
-/// @brief pair_style microcontact: the contact laws of An et al. (2018) for 2D disks in LAMMPS (docs/lammps.md).
+/// @brief pair_style microcontact: the contact laws of An et al. (2018) for 2D disks, and their 3D counterparts on
+/// spheres (microcontact::spatial), in LAMMPS (docs/lammps.md).
 #pragma once
 
 #include <memory>
@@ -26,8 +27,9 @@ class PairMicrocontact : public Pair {
   void modify_params(int narg, char** arg) override;
   void compute(int eflag, int vflag) override;
 
-  /// The energies and bond counts of all processes, as compute microcontact gives them (docs/lammps.md).
-  static constexpr int account_size = 12;
+  /// The energies and bond counts of all processes, as compute microcontact gives them (docs/lammps.md): 12 values
+  /// in 2D, 15 in 3D (twisting added).
+  static constexpr int account_size(int dimension) { return dimension == 3 ? 15 : 12; }
   void account(double* out);
 
  private:
