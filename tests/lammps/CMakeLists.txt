@@ -124,6 +124,12 @@ add_test(NAME lammps_bonded_pair_3d
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bonded_pair_3d.sh ${lmp} ${CMAKE_CURRENT_BINARY_DIR}/bonded_pair_3d)
 set_tests_properties(lammps_bonded_pair_3d PROPERTIES LABELS lammps)
 
+# Dimension 3: a small bonded packing of spheres on 2 processes and continued from a restart file gives the loads of
+# one uninterrupted process within 1e-9 (packing_3d.sh).
+add_test(NAME lammps_packing_3d
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/packing_3d.sh ${lmp} ${CMAKE_CURRENT_BINARY_DIR}/packing_3d)
+set_tests_properties(lammps_packing_3d PROPERTIES LABELS lammps PROCESSORS 2)
+
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_dependencies(lammps_tests lammps_packing)
 
