@@ -25,7 +25,8 @@
 namespace microcontact {
 
 /// The bundled parts of slot S, in the order the hosts offer them.
-template <Slot S>
+/// The parts the library bundles for slot S (a Slot, or a spatial::Slot: spatial/part_list.hpp).
+template <auto S>
 struct BundledParts;
 template <>
 struct BundledParts<Slot::normal> {
@@ -45,7 +46,7 @@ struct BundledParts<Slot::damping> {
 };
 
 /// Refuses a user's part P of slot S that is named like a bundled part of S, which a host could never choose.
-template <Slot S, template <class> class P>
+template <auto S, template <class> class P>
 struct UserPartName {
   static constexpr bool is_new = !BundledParts<S>::list::names_a_part(P<double>::name);
   static_assert(is_new,
@@ -53,22 +54,25 @@ struct UserPartName {
                 "its slot, so no host could choose it: rename the part");
 };
 
-/// The parts of slot S a host offers: the bundled ones, then the user's; the bundled ones alone while a user's
-/// part is refused, so that no error of a list that repeats a name follows the refusal.
-template <Slot S, class User = typename UserParts<S>::list>
+/// The parts of slot S a host offers: the bundled ones, then the user's `User`; the bundled ones alone while a
+/// user's part is refused, so that no error of a list that repeats a name follows the refusal.
+template <auto S, class User>
 struct OfferedParts;
-template <Slot S, template <class> class... User>
+template <auto S, template <class> class... User>
 struct OfferedParts<S, PartList<User...>> {
   using type = std::conditional_t<(UserPartName<S, User>::is_new && ...),
                                   typename JoinedParts<typename BundledParts<S>::list, PartList<User...>>::type,
                                   typename BundledParts<S>::list>;
 };
+/// The parts of planar slot S a host offers.
+template <Slot S>
+using Offered = typename OfferedParts<S, typename UserParts<S>::list>::type;
 
 /// The parts of each slot a host offers: the bundled ones, then the user's.
-using NormalParts = OfferedParts<Slot::normal>::type;
-using TangentialParts = OfferedParts<Slot::tangential>::type;
-using RollingParts = OfferedParts<Slot::rolling>::type;
-using DampingParts = OfferedParts<Slot::damping>::type;
+using NormalParts = Offered<Slot::normal>;
+using TangentialParts = Offered<Slot::tangential>;
+using RollingParts = Offered<Slot::rolling>;
+using DampingParts = Offered<Slot::damping>;
 
 /// Every parameter some offered part reads: what a host's input may name.
 constexpr ParameterList offered_parameters() {

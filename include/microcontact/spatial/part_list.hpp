@@ -16,54 +16,39 @@
 #include MICROCONTACT_USER_PARTS
 #endif
 
+namespace microcontact::spatial {}  // namespace microcontact::spatial
+
+/// The parts the library bundles for each 3D slot (the planar slots' are in microcontact/part_list.hpp).
+template <>
+struct microcontact::BundledParts<microcontact::spatial::Slot::tangential> {
+  using list = PartList<spatial::NoTangential, spatial::CoulombTangential, spatial::BondedTangential>;
+};
+template <>
+struct microcontact::BundledParts<microcontact::spatial::Slot::rolling> {
+  using list =
+      PartList<spatial::NoRolling, spatial::PlasticRolling, spatial::SimplifiedRolling, spatial::NonlinearRolling>;
+};
+template <>
+struct microcontact::BundledParts<microcontact::spatial::Slot::twisting> {
+  using list = PartList<spatial::NoTwisting, spatial::PlasticTwisting, spatial::BondedTwisting>;
+};
+template <>
+struct microcontact::BundledParts<microcontact::spatial::Slot::damping> {
+  using list = PartList<spatial::NoDamping, spatial::ViscousDamping, spatial::ViscousMomentDamping>;
+};
+
 namespace microcontact::spatial {
 
-/// The parts the library bundles for each 3D slot.
+/// The parts of 3D slot S a host offers: the bundled ones, then the user's (a name bundled in its slot refused).
 template <Slot S>
-struct BundledParts;
-template <>
-struct BundledParts<Slot::tangential> {
-  using list = PartList<NoTangential, CoulombTangential, BondedTangential>;
-};
-template <>
-struct BundledParts<Slot::rolling> {
-  using list = PartList<NoRolling, PlasticRolling, SimplifiedRolling, NonlinearRolling>;
-};
-template <>
-struct BundledParts<Slot::twisting> {
-  using list = PartList<NoTwisting, PlasticTwisting, BondedTwisting>;
-};
-template <>
-struct BundledParts<Slot::damping> {
-  using list = PartList<NoDamping, ViscousDamping, ViscousMomentDamping>;
-};
-
-/// Refuses a user's part P of 3D slot S that is named like a bundled part of S, which a host could never choose.
-template <Slot S, template <class> class P>
-struct UserPartName {
-  static constexpr bool is_new = !BundledParts<S>::list::names_a_part(P<double>::name);
-  static_assert(is_new,
-                "microcontact::spatial::UserParts (MICROCONTACT_USER_PARTS): a user's part has the name of a bundled "
-                "part of its 3D slot, so no host could choose it: rename the part");
-};
-
-/// The parts of 3D slot S a host offers: the bundled ones, then the user's (the bundled ones alone while a user's
-/// part is refused).
-template <Slot S, class User = typename UserParts<S>::list>
-struct OfferedParts;
-template <Slot S, template <class> class... User>
-struct OfferedParts<S, PartList<User...>> {
-  using type = std::conditional_t<(UserPartName<S, User>::is_new && ...),
-                                  typename JoinedParts<typename BundledParts<S>::list, PartList<User...>>::type,
-                                  typename BundledParts<S>::list>;
-};
+using Offered = typename microcontact::OfferedParts<S, typename UserParts<S>::list>::type;
 
 /// The parts of each slot a 3D host offers; the normal slot is the planar one.
 using NormalParts = microcontact::NormalParts;
-using TangentialParts = OfferedParts<Slot::tangential>::type;
-using RollingParts = OfferedParts<Slot::rolling>::type;
-using TwistingParts = OfferedParts<Slot::twisting>::type;
-using DampingParts = OfferedParts<Slot::damping>::type;
+using TangentialParts = Offered<Slot::tangential>;
+using RollingParts = Offered<Slot::rolling>;
+using TwistingParts = Offered<Slot::twisting>;
+using DampingParts = Offered<Slot::damping>;
 
 /// A 3D law chosen by its parts' names, as a host's input gives them.
 struct PartNames {
