@@ -46,20 +46,20 @@ TEST_CASE("Compositions: the unit of a composition builds the law of its names, 
   switch (number % 3) {
     case 0:
       built = law_in_unit<3, 0>(number);
-      CHECK_THROWS_AS(law_in_unit<3, 1>(number), std::out_of_range);
+      CHECK_THROWS_AS((law_in_unit<3, 1>(number)), std::out_of_range);
       break;
     case 1:
       built = law_in_unit<3, 1>(number);
-      CHECK_THROWS_AS(law_in_unit<3, 2>(number), std::out_of_range);
+      CHECK_THROWS_AS((law_in_unit<3, 2>(number)), std::out_of_range);
       break;
     default:
       built = law_in_unit<3, 2>(number);
-      CHECK_THROWS_AS(law_in_unit<3, 0>(number), std::out_of_range);
+      CHECK_THROWS_AS((law_in_unit<3, 0>(number)), std::out_of_range);
   }
   CHECK(built == paper.law());
   CHECK(law_in_unit<1, 0>(Offered::count - 1) ==
         "normal=softening tangential=softening rolling=softening damping=viscous");
-  CHECK_THROWS_AS(law_in_unit<1, 0>(Offered::count), std::out_of_range);
+  CHECK_THROWS_AS((law_in_unit<1, 0>(Offered::count)), std::out_of_range);
 }
 
 TEST_CASE("Compositions: an unknown name is refused naming its slot's parts") {

@@ -35,5 +35,5 @@ TEST_CASE("Spatial part lists: a parameter the chosen parts do not read is refus
                     "damping=none (it is read by tangential=coulomb|bonded, twisting=plastic|bonded)");
   CHECK_THROWS_WITH(sp::require_read(mc::parameters::width, sp::PartNames{}),
                     Catch::Contains("'width' is not read") && Catch::Contains("no offered part of its slots reads it"));
-  CHECK_NOTHROW(sp::require_read(sp::parameters::bond_radius, sp::PartNames{}));
+  CHECK_NOTHROW(sp::require_read(mc::parameters::bond_radius, sp::PartNames{}));
 }
