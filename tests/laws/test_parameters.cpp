@@ -144,12 +144,13 @@ TEST_CASE("Parameters: the pair style's page names the parts and the parameters 
     for (const char c : names) out += c == '|' ? std::string("`, `") : std::string(1, c);
     return out + "`";
   };
-  CHECK_THAT(text, Catch::Contains("| `normal` | " + listed(NormalParts::names()) + " |"));
-  CHECK_THAT(text, Catch::Contains("| `tangential` | " + listed(TangentialParts::names()) + " |"));
-  CHECK_THAT(text, Catch::Contains("| `rolling` | " + listed(RollingParts::names()) + " |"));
+  // The page lists the planar parts first ("2D: ..."), then the 3D ones the pair style compiles.
+  CHECK_THAT(text, Catch::Contains("| `normal` | 2D: " + listed(NormalParts::names()) + "; 3D: "));
+  CHECK_THAT(text, Catch::Contains("| `tangential` | 2D: " + listed(TangentialParts::names()) + "; 3D: "));
+  CHECK_THAT(text, Catch::Contains("| `rolling` | 2D: " + listed(RollingParts::names()) + "; 3D: "));
   CHECK_THAT(text, Catch::Contains("| `damping` | " + listed(DampingParts::names()) + " |"));
   std::string constants;
   for (const ParameterDeclaration* d : offered_parameters())
     if (d->kind == Kind::constant) constants += (constants.empty() ? "" : "|") + std::string(d->name);
-  CHECK_THAT(text, Catch::Contains("| a parameter's name (" + listed(constants) + ") |"));
+  CHECK_THAT(text, Catch::Contains("| a parameter's name (2D: " + listed(constants) + "; 3D: "));
 }
